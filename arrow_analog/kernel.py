@@ -1,0 +1,414 @@
+"""The fixed-step kernel: numba-compiled, over the flat arrays of a :class:`~arrow_analog.program.Program`.
+
+One evaluation settles every net at an instant: stateful outputs from the
+state, then the blocks in ``order`` (loops solved by Newton iteration on their
+high-gain amplifiers), then the derivatives of the integrators and servos.
+:func:`run` steps it with an explicit Runge–Kutta tableau (``A``, ``b``,
+``c``); the first stage of each step is also the step's *commit*: it is what
+is recorded, what latches overloads and what advances relays with
+hysteresis.  Compiled with ``cache=True`` and without fastmath, so that
+:mod:`arrow_analog.oracle` (the same functions run as plain Python) gives
+bit-identical results.
+
+Status codes returned by :func:`run`: ``OK``, ``HALTED`` (first overload, when
+asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (``err[1]`` is the loop).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .elements import (CARD, DEADZONE, DIODE, HIGHGAIN, INPUT, LIMITER, MACHINE_UNIT, MULTIPLIER,
+                       POT, RELAY, RESOLVER, SERVO, SUMMER)
+
+OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
+MU = MACHINE_UNIT
+LOOP_TOL = 1e-9       # V: a loop is solved when the Newton step is below this
+LOOP_MAXIT = 50
+LOOP_FD = 1e-3        # V: finite-difference step for the loop Jacobian
+MODE_OP, MODE_HOLD, MODE_IC = 0, 1, 2
+DEG = math.pi / 180.0
+
+
+@njit(cache=True)
+def _clip(e):
+    if e > MU:
+        return MU
+    if e < -MU:
+        return -MU
+    return e
+
+
+@njit(cache=True)
+def _interp(tx, ty, s, n, u):
+    """Piecewise-linear through (tx, ty)[s:s+n] at u, clamped; exact at the taps."""
+    if u <= tx[s]:
+        return ty[s]
+    last = s + n - 1
+    if u >= tx[last]:
+        return ty[last]
+    j = s
+    while tx[j + 1] <= u:
+        j += 1
+    return ty[j] + (ty[j + 1] - ty[j]) * (u - tx[j]) / (tx[j + 1] - tx[j])
+
+
+@njit(cache=True)
+def _wsum(a, i, v):
+    s = 0.0
+    for k in range(a.in0[i], a.in1[i]):
+        s += a.in_gain[k] * v[a.in_net[k]]
+    return s
+
+
+@njit(cache=True)
+def _block(a, i, t, v, dem, mem, commit):
+    """Evaluate block i at time t: write its output net(s) in v."""
+    op = a.op[i]
+    k = a.in0[i]
+    p = a.p0[i]
+    if op == SUMMER:
+        e = -_wsum(a, i, v)
+        dem[i] = e
+        v[a.out[i]] = _clip(e)
+    elif op == POT:
+        v[a.out[i]] = a.par[p + 3] * v[a.in_net[k]]
+    elif op == MULTIPLIER:
+        e = a.par[p] * v[a.in_net[k]] * v[a.in_net[k + 1]] / MU
+        dem[i] = e
+        v[a.out[i]] = _clip(e)
+    elif op == CARD:
+        f = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], v[a.shaft[i]])
+        beta = a.par[p + 2]
+        if beta > 0.0:
+            m = abs(f)
+            f = f / (1.0 + m * (1.0 - m) / beta)
+        v[a.out[i]] = f * v[a.in_net[k]]
+    elif op == SERVO:                       # ideal follower
+        e = _wsum(a, i, v)
+        lo = a.par[p + 3]
+        hi = a.par[p + 4]
+        if e < lo:
+            e = lo
+        elif e > hi:
+            e = hi
+        v[a.out[i]] = e
+    elif op == RELAY:
+        e1 = v[a.in_net[k]]
+        h = a.par[p]
+        if h > 0.0:
+            on = mem[i]
+            if e1 > 0.5 * h:
+                on = 1.0
+            elif e1 < -0.5 * h:
+                on = 0.0
+            if commit:
+                mem[i] = on
+        else:
+            on = 1.0 if e1 > 0.0 else 0.0
+        v[a.out[i]] = v[a.in_net[k + 2]] if on > 0.5 else v[a.in_net[k + 1]]
+    elif op == LIMITER:
+        e = v[a.in_net[k]]
+        if e < a.par[p]:
+            e = a.par[p]
+        elif e > a.par[p + 1]:
+            e = a.par[p + 1]
+        v[a.out[i]] = e
+    elif op == DEADZONE:
+        e = v[a.in_net[k]]
+        d = a.par[p]
+        if e > d:
+            v[a.out[i]] = e - d
+        elif e < -d:
+            v[a.out[i]] = e + d
+        else:
+            v[a.out[i]] = 0.0
+    elif op == DIODE:
+        e = v[a.in_net[k]] - a.par[p]
+        if a.par[p + 1] > 0.5:
+            v[a.out[i]] = e if e > 0.0 else 0.0
+        else:
+            v[a.out[i]] = e if e < 0.0 else 0.0
+    elif op == RESOLVER:
+        th = v[a.shaft[i]] * a.par[p] * DEG
+        x = v[a.in_net[k]]
+        y = v[a.in_net[k + 1]]
+        c = math.cos(th)
+        s = math.sin(th)
+        v[a.out[i]] = x * c - y * s
+        v[a.out2[i]] = x * s + y * c
+    elif op == INPUT:
+        if a.aux[i] >= 0:
+            v[a.out[i]] = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], t)
+        else:
+            v[a.out[i]] = a.par[p] * math.sin(2.0 * math.pi * a.par[p + 1] * t + a.par[p + 2] * DEG) + a.par[p + 3]
+
+
+@njit(cache=True)
+def _body(a, j, t, v, dem, mem, res):
+    """One pass over loop j's body; res gets each tear's residual y/G + sum(N E)."""
+    r = 0
+    for q in range(a.lb0[j], a.lb0[j + 1]):
+        i = a.loop_body[q]
+        if a.op[i] == HIGHGAIN:
+            res[r] = v[a.out[i]] / a.par[a.p0[i]] + _wsum(a, i, v)
+            r += 1
+        else:
+            _block(a, i, t, v, dem, mem, False)
+
+
+@njit(cache=True)
+def _solve(J, rhs, n, dx):
+    """dx = J^-1 rhs by Gaussian elimination with partial pivoting; False if singular."""
+    M = J[:n, :n].copy()
+    b = rhs[:n].copy()
+    for c in range(n):
+        piv = c
+        for r in range(c + 1, n):
+            if abs(M[r, c]) > abs(M[piv, c]):
+                piv = r
+        if M[piv, c] == 0.0:
+            return False
+        if piv != c:
+            for q in range(n):
+                tmp = M[c, q]
+                M[c, q] = M[piv, q]
+                M[piv, q] = tmp
+            tmp = b[c]
+            b[c] = b[piv]
+            b[piv] = tmp
+        for r in range(c + 1, n):
+            f = M[r, c] / M[c, c]
+            for q in range(c, n):
+                M[r, q] -= f * M[c, q]
+            b[r] -= f * b[c]
+    for c in range(n - 1, -1, -1):
+        s = b[c]
+        for q in range(c + 1, n):
+            s -= M[c, q] * dx[q]
+        dx[c] = s / M[c, c]
+    return True
+
+
+@njit(cache=True)
+def _loop(a, j, t, v, dem, mem, commit, ws):
+    """Solve loop j: its high-gain outputs y such that y/G + sum(N E) = 0, to LOOP_TOL."""
+    t0 = a.lt0[j]
+    n = a.lt0[j + 1] - t0
+    J, res, res2, dy, _info = ws
+    _body(a, j, t, v, dem, mem, res)
+    for m in range(n):                       # finite-difference Jacobian
+        o = a.out[a.loop_tear[t0 + m]]
+        y = v[o]
+        v[o] = y + LOOP_FD
+        _body(a, j, t, v, dem, mem, res2)
+        v[o] = y
+        for r in range(n):
+            J[r, m] = (res2[r] - res[r]) / LOOP_FD
+    _body(a, j, t, v, dem, mem, res)
+    converged = False
+    for _it in range(LOOP_MAXIT):        # chord iteration on the one Jacobian
+        for r in range(n):
+            res[r] = -res[r]
+        if not _solve(J, res, n, dy):
+            return LOOP_SINGULAR
+        step = 0.0
+        for m in range(n):
+            if abs(dy[m]) > step:
+                step = abs(dy[m])
+        if step < LOOP_TOL:
+            converged = True
+            break
+        for m in range(n):
+            v[a.out[a.loop_tear[t0 + m]]] += dy[m]
+        _body(a, j, t, v, dem, mem, res)
+    if not converged:
+        return LOOP_DIVERGED
+    clipped = False
+    for m in range(n):
+        i = a.loop_tear[t0 + m]
+        y = v[a.out[i]]
+        dem[i] = y
+        if abs(y) > MU:
+            v[a.out[i]] = _clip(y)
+            clipped = True
+    if clipped or commit:                    # settle the body on the final (clipped) tears
+        for q in range(a.lb0[j], a.lb0[j + 1]):
+            i = a.loop_body[q]
+            if a.op[i] != HIGHGAIN:
+                _block(a, i, t, v, dem, mem, commit)
+    return OK
+
+
+@njit(cache=True)
+def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
+    """Settle every net at (t, x) and write the state derivatives in dx. Returns a status."""
+    for q in range(a.integ.shape[0]):
+        i = a.integ[q]
+        v[a.out[i]] = _clip(x[a.st[i]])
+    for q in range(a.servos.shape[0]):
+        i = a.servos[q]
+        pos = x[a.st[i]]
+        p = a.p0[i]
+        if pos < a.par[p + 3]:
+            pos = a.par[p + 3]
+        elif pos > a.par[p + 4]:
+            pos = a.par[p + 4]
+        v[a.out[i]] = pos
+    for q in range(a.order.shape[0]):
+        i = a.order[q]
+        if i >= 0:
+            _block(a, i, t, v, dem, mem, commit)
+        else:
+            status = _loop(a, -1 - i, t, v, dem, mem, commit, ws)
+            if status != OK:
+                ws[4][0] = -1 - i           # which loop failed
+                return status
+    for q in range(a.integ.shape[0]):
+        i = a.integ[q]
+        s = a.st[i]
+        m = mode[s]
+        if a.aux[i] >= 0 and v[a.aux[i]] > 0.0:
+            m = a.aux2[i]
+        if m != MODE_OP:
+            dx[s] = 0.0
+            continue
+        r = -_wsum(a, i, v)
+        if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
+            r = 0.0                          # at the limit: no wind-up
+        dx[s] = r
+    for q in range(a.servos.shape[0]):
+        i = a.servos[q]
+        s = a.st[i]
+        p = a.p0[i]
+        wn = a.par[p]
+        cmd = _wsum(a, i, v)
+        lo = a.par[p + 3]
+        hi = a.par[p + 4]
+        if cmd < lo:
+            cmd = lo
+        elif cmd > hi:
+            cmd = hi
+        rate = x[s + 1]
+        lim = a.par[p + 2]
+        if lim > 0.0:
+            if rate > lim:
+                rate = lim
+            elif rate < -lim:
+                rate = -lim
+        if (x[s] >= hi and rate > 0.0) or (x[s] <= lo and rate < 0.0):
+            rate = 0.0
+        dx[s] = rate
+        dx[s + 1] = wn * wn * (cmd - x[s]) - 2.0 * a.par[p + 1] * wn * x[s + 1]
+    return OK
+
+
+@njit(cache=True)
+def _commit(a, n, t, dt, x, xraw, v, dem, mem, mode, k1, ws, ev_n, ev_s, ev_mode, ev, ic,
+            ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row):
+    """The first stage of step n: events, IC resets, evaluation, overload latch, recording."""
+    while ev[0] < ev_n.shape[0] and ev_n[ev[0]] <= n:
+        e = ev[0]
+        if ev_s[e] < 0:
+            for s in range(mode.shape[0]):
+                mode[s] = ev_mode[e]
+        else:
+            mode[ev_s[e]] = ev_mode[e]
+        ev[0] += 1
+    for q in range(a.integ.shape[0]):
+        i = a.integ[q]
+        s = a.st[i]
+        if mode[s] == MODE_IC:
+            x[s] = ic[s]
+            xraw[s] = ic[s]
+    status = evaluate(a, t, x, v, dem, mem, mode, k1, True, ws)
+    if status != OK:
+        return status, False
+    for q in range(a.integ.shape[0]):
+        i = a.integ[q]
+        s = a.st[i]
+        dem[i] = xraw[s]
+        if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
+            x[s] = ic[s]                     # relay-controlled reset: takes effect for this step
+    fresh = False
+    for q in range(a.amps.shape[0]):
+        i = a.amps[q]
+        d = abs(dem[i])
+        if d > MU or (a.amp_int[q] == 1 and d >= MU):
+            if ov_first[q] < 0.0:
+                ov_first[q] = t
+                fresh = True
+            if d > ov_peak[q]:
+                ov_peak[q] = d
+            ov_steps[q] += 1
+    if n % every == 0:
+        r = row[0]
+        if r < rec_t.shape[0]:
+            rec_t[r] = t
+            for c in range(rec_idx.shape[0]):
+                rec[r, c] = v[rec_idx[c]]
+            row[0] = r + 1
+    return OK, fresh
+
+
+@njit(cache=True)
+def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, ev_mode, ev,
+        every, rec_idx, rec_t, rec, row, ov_first, ov_peak, ov_steps, halt, work, err):
+    """Advance steps n0 .. n1 (and commit step n1 too when ``final``). Returns (status, last n).
+
+    ``work`` is (v, dem, K, xs, ws); every array is updated in place so that a
+    run may be split into chunks with bit-identical results.
+    """
+    v, dem, K, xs, ws = work
+    ns = B.shape[0]
+    nx = x.shape[0]
+    for n in range(n0, n1 + 1):
+        if n == n1 and not final:
+            return OK, n
+        t = t0 + n * dt
+        status, fresh = _commit(a, n, t, dt, x, xraw, v, dem, mem, mode, K[0], ws, ev_n, ev_s, ev_mode,
+                                ev, ic, ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row)
+        if status != OK:
+            err[0] = t
+            return status, n
+        if halt and fresh:
+            return HALTED, n
+        if n == n1:
+            return OK, n
+        for j in range(1, ns):
+            for s in range(nx):
+                acc = 0.0
+                for l in range(j):
+                    acc += A[j, l] * K[l, s]
+                xs[s] = x[s] + dt * acc
+            status = evaluate(a, t + C[j] * dt, xs, v, dem, mem, mode, K[j], False, ws)
+            if status != OK:
+                err[0] = t
+                return status, n
+        for s in range(nx):
+            acc = 0.0
+            for j in range(ns):
+                acc += B[j] * K[j, s]
+            x[s] = x[s] + dt * acc
+        for q in range(a.integ.shape[0]):
+            s = a.st[a.integ[q]]
+            xraw[s] = x[s]
+            if x[s] > MU:
+                x[s] = MU
+            elif x[s] < -MU:
+                x[s] = -MU
+    return OK, n1
+
+
+def workspace(arrays, n_nets: int, n_states: int, n_stages: int):
+    """The kernel's scratch arrays, for one machine."""
+    n_blocks = arrays.op.shape[0]
+    ntear = 1
+    for j in range(arrays.lt0.shape[0] - 1):
+        ntear = max(ntear, int(arrays.lt0[j + 1] - arrays.lt0[j]))
+    ws = (np.zeros((ntear, ntear)), np.zeros(ntear), np.zeros(ntear), np.zeros(ntear),
+          np.zeros(1, dtype=np.int64))
+    return (np.zeros(n_nets), np.zeros(n_blocks), np.zeros((n_stages, max(n_states, 1))),
+            np.zeros(max(n_states, 1)), ws)

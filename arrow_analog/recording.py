@@ -1,0 +1,152 @@
+"""A run's traces, in machine volts and in engineering units, and its overloads.
+
+>>> import numpy as np
+>>> r = Recording(t=np.array([0.0, 1.0]), data=np.array([[40.0], [20.0]]),
+...               nets={"40M": ("Mach", "1", 40.0)})
+>>> r.eng("40M")
+array([1. , 0.5])
+>>> print(r.overload_report())
+Overloads: none (every amplifier stayed within ±100 V)
+"""
+from __future__ import annotations
+
+import csv
+import os
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Overload:
+    """An amplifier that reached the machine unit: when first, how far, how long."""
+
+    element: str
+    kind: str
+    sheet: str
+    first_time: float
+    peak: float
+    time_overloaded: float
+
+
+@dataclass
+class Recording:
+    """What the recorder drew: ``t`` and one column of volts per recorded net.
+
+    ``nets`` maps each recorded net, in column order, to (quantity, unit,
+    scale in volts per unit).  ``status`` is 'completed', or why the run
+    stopped early ('halted at first overload').
+    """
+
+    t: np.ndarray
+    data: np.ndarray
+    nets: dict
+    overloads: list = field(default_factory=list)
+    status: str = "completed"
+    dt: float = 0.0
+    method: str = ""
+
+    def _col(self, net: str) -> int:
+        try:
+            return list(self.nets).index(net)
+        except ValueError:
+            raise KeyError(f"net {net!r} was not recorded") from None
+
+    def volts(self, net: str) -> np.ndarray:
+        """The net's trace in machine volts."""
+        return self.data[:, self._col(net)]
+
+    def eng(self, net: str) -> np.ndarray:
+        """The net's trace in engineering units (volts / scale)."""
+        return self.volts(net) / self.nets[net][2]
+
+    def unit(self, net: str) -> str:
+        return self.nets[net][1]
+
+    def final(self) -> dict:
+        """Each net's last value in volts."""
+        return {n: float(self.data[-1, i]) for i, n in enumerate(self.nets)} if len(self.t) else {}
+
+    def peaks(self) -> dict:
+        """Each net's peak |V| over the run."""
+        return {n: float(np.max(np.abs(self.data[:, i]))) if len(self.t) else 0.0
+                for i, n in enumerate(self.nets)}
+
+    def overload_report(self) -> str:
+        """One readable block: which amplifiers overloaded, when, how far, how long."""
+        if not self.overloads:
+            return "Overloads: none (every amplifier stayed within ±100 V)"
+        rows = [f"Overloads: {len(self.overloads)} amplifier{'s' if len(self.overloads) > 1 else ''}"
+                + (f" ({self.status})" if self.status != "completed" else ""),
+                f"  {'element':<14}{'kind':<12}{'sheet':<12}{'first (s)':>10}{'peak |V|':>10}{'over (s)':>10}"]
+        for o in sorted(self.overloads, key=lambda o: (o.first_time, o.element)):
+            rows.append(f"  {o.element:<14}{o.kind:<12}{o.sheet:<12}{o.first_time:>10.4f}"
+                        f"{o.peak:>10.2f}{o.time_overloaded:>10.4f}")
+        return "\n".join(rows)
+
+    # ------------------------------------------------------------------ files
+    def save(self, path, overwrite: bool = False) -> Path:
+        """Write CSV (``.csv``) or NPZ (anything else); refuses to overwrite unless asked."""
+        path = Path(path)
+        if path.exists() and not overwrite:
+            raise FileExistsError(f"{path} exists; not overwritten")
+        if path.suffix.lower() == ".csv":
+            self.to_csv(path)
+        else:
+            self.to_npz(path)
+        return path
+
+    def to_csv(self, path) -> None:
+        """A header row ``t`` and ``net [V]``, a units row, then one row per sample."""
+        with open(path, "w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f)
+            w.writerow(["t"] + list(self.nets))
+            w.writerow(["s"] + [f"V ({s:g} V/{u})" for _q, u, s in self.nets.values()])
+            for i in range(len(self.t)):
+                w.writerow([repr(float(self.t[i]))] + [repr(float(x)) for x in self.data[i]])
+
+    def to_npz(self, path) -> None:
+        names = list(self.nets)
+        meta = np.array([[q, u, repr(s)] for q, u, s in self.nets.values()], dtype=str).reshape(-1, 3)
+        ov = np.array([[o.element, o.kind, o.sheet, repr(o.first_time), repr(o.peak), repr(o.time_overloaded)]
+                       for o in self.overloads], dtype=str).reshape(-1, 6)
+        with open(path, "wb") as f:
+            np.savez(f, t=self.t, data=self.data, names=np.array(names, dtype=str), meta=meta,
+                     overloads=ov, status=np.array(self.status), dt=np.array(self.dt),
+                     method=np.array(self.method))
+
+    @classmethod
+    def load(cls, path) -> "Recording":
+        """Read a recording written by :meth:`to_npz`."""
+        with np.load(path, allow_pickle=False) as z:
+            nets = {str(n): (str(m[0]), str(m[1]), float(m[2])) for n, m in zip(z["names"], z["meta"])}
+            ovs = [Overload(str(o[0]), str(o[1]), str(o[2]), float(o[3]), float(o[4]), float(o[5]))
+                   for o in z["overloads"]]
+            return cls(t=z["t"], data=z["data"], nets=nets, overloads=ovs, status=str(z["status"]),
+                       dt=float(z["dt"]), method=str(z["method"]))
+
+
+def free_name(path) -> Path:
+    """``path`` if it does not exist, else ``stem-1.suffix``, ``stem-2.suffix``, ...: never overwrites."""
+    path = Path(path)
+    if not path.exists():
+        return path
+    i = 1
+    while True:
+        p = path.with_name(f"{path.stem}-{i}{path.suffix}")
+        if not p.exists():
+            return p
+        i += 1
+
+
+def may_write(path, force: bool = False) -> bool:
+    """Whether to write ``path``: yes if new or forced; if it exists, ask on a terminal, else no."""
+    path = Path(path)
+    if force or not path.exists():
+        return True
+    if sys.stdin is not None and sys.stdin.isatty() and os.environ.get("CI") is None:
+        answer = input(f"{path} exists. Overwrite? [y/N] ")
+        return answer.strip().lower() in ("y", "yes")
+    return False
