@@ -329,17 +329,26 @@ def _commit(a, n, t, dt, x, xraw, v, dem, mem, mode, k1, ws, ev_n, ev_s, ev_mode
     for q in range(a.integ.shape[0]):
         i = a.integ[q]
         s = a.st[i]
-        dem[i] = xraw[s]
+        # an integrator is overloaded while the limit holds it against its input
+        # (or the last step carried it past the limit): its demand is then > MU
+        d = abs(xraw[s])
+        if d <= MU and mode[s] == MODE_OP and abs(x[s]) >= MU:
+            r = -_wsum(a, i, v)
+            if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
+                d = MU + 1e-9
+        dem[i] = d
         if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
             x[s] = ic[s]                     # relay-controlled reset: takes effect for this step
     fresh = False
     for q in range(a.amps.shape[0]):
         i = a.amps[q]
         d = abs(dem[i])
-        if d > MU or (a.amp_int[q] == 1 and d >= MU):
+        if d > MU:
             if ov_first[q] < 0.0:
                 ov_first[q] = t
                 fresh = True
+            if a.amp_int[q] == 1 and d < MU + 1e-6:
+                d = MU                       # held at the limit: its peak is the limit
             if d > ov_peak[q]:
                 ov_peak[q] = d
             ov_steps[q] += 1
