@@ -365,7 +365,9 @@ def _read_block(raw, filename, sheet, problems) -> Block | None:
     for port in kind.inputs:
         value = raw.get(port.name)
         if value is None:
-            if port.required:
+            if port.required and port.kind == "servo":
+                problems.append(Problem(*where, f"a {kind.name} must be on a servo shaft (servo: NAME)"))
+            elif port.required:
                 problems.append(Problem(*where, f"input {port.name!r} is not connected ({port.doc})"))
             continue
         if port.kind == "sum":

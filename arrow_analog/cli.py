@@ -1,0 +1,199 @@
+"""The ``arrow-analog`` command: run, check, kinds, cards, bench."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_PATCH = ROOT / "examples" / "oscillator.yaml"
+DEFAULT_T_END = 10.0
+
+
+def _parse_set(items):
+    out = {}
+    for item in items or ():
+        name, eq, value = item.partition("=")
+        if not eq:
+            raise SystemExit(f"arrow-analog: --set {item!r}: write NAME=VALUE, e.g. P1.k=0.25")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise SystemExit(f"arrow-analog: --set {item!r}: {value!r} is not a number") from None
+    return out
+
+
+def _parse_modes(text):
+    if not text:
+        return None
+    modes = []
+    for part in text.split(","):
+        t, _, m = part.partition(":")
+        try:
+            modes.append((float(t), m.strip().upper()))
+        except ValueError:
+            raise SystemExit(f"arrow-analog: --modes {text!r}: write T:MODE,..., e.g. 0:IC,1:OP") from None
+    return modes
+
+
+def _fail(message: str, code: int = 1):
+    print(message, file=sys.stderr)
+    return code
+
+
+def cmd_run(args) -> int:
+    from .machine import LoopError, load
+    from .netlist import PatchError
+    from .recording import free_name, may_write
+
+    default_job = args.patch is None
+    patch = Path(args.patch) if args.patch else DEFAULT_PATCH
+    try:
+        m = load(patch)
+    except PatchError as e:
+        return _fail(f"{patch}: the patch has {len(e.problems)} problem(s):\n{e}")
+    settings = _parse_set(args.set)
+    nets = [n.strip() for n in args.nets.split(",")] if args.nets else None
+    for n in nets or ():
+        if n not in m.program.net_index:
+            return _fail(f"arrow-analog: --nets: no net {n!r} in {patch}")
+    try:
+        rec = m.run(args.t_end, dt=args.dt, method=args.method, every=args.every, set=settings,
+                    modes=_parse_modes(args.modes), halt_on_overload=args.halt_on_overload,
+                    progress=True if args.progress else None)
+    except (KeyError, ValueError) as e:
+        return _fail(f"arrow-analog: {e.args[0] if e.args else e}")
+    except LoopError as e:
+        return _fail(f"arrow-analog: {e}")
+    title = m.patch.title or patch.stem
+    print(f"{patch}: {title}")
+    print(f"  {len(m.patch.blocks)} blocks, {len(m.integrators())} integrators; "
+          f"{rec.method} at dt = {args.dt:g} s to t = {rec.t[-1]:g} s ({rec.status})")
+    show = nets or [m.patch.blocks[i].outs["out"] for i in m.integrators()] or \
+        [n for n in m.nets if n not in ("+ref", "-ref", "gnd")]
+    _print_table(rec, show)
+    print(rec.overload_report())
+    out, plot = args.out, args.plot
+    if default_job:
+        out = out or free_name(Path("out") / f"{patch.stem}.csv")
+        plot = plot or free_name(Path("out") / f"{patch.stem}.png")
+    if out:
+        out = Path(out)
+        if not may_write(out, args.force):
+            return _fail(f"arrow-analog: {out} exists; not overwritten (use --force, or another --out)")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        rec.save(out, overwrite=True)
+        print(f"recording: {out}")
+    if plot:
+        from .plots import strip_chart
+        plot = Path(plot)
+        if not may_write(plot, args.force):
+            return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
+        driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads}
+        strip_chart(rec, show[:8], plot, title=title, overloaded=driven)
+        print(f"strip chart: {plot}")
+    return 0
+
+
+def _print_table(rec, nets):
+    print(f"  {'net':<12}{'quantity':<26}{'final V':>10}{'final':>13}  {'unit':<8}{'peak |V|':>9}")
+    peaks = rec.peaks()
+    for n in nets:
+        q, u, _s = rec.nets[n]
+        v = rec.volts(n)[-1]
+        print(f"  {n:<12}{q[:25]:<26}{v:>10.4f}{rec.eng(n)[-1]:>13.6g}  {u:<8}{peaks[n]:>9.3f}")
+
+
+def cmd_check(args) -> int:
+    from .graph import patch_graph, validate
+    from .netlist import PatchError, load_patch
+    from .program import compile_patch
+
+    try:
+        patch = load_patch(args.patch)
+        validate(patch_graph(patch))
+        prog = compile_patch(patch)
+    except PatchError as e:
+        print(f"{args.patch}: {len(e.problems)} problem(s)")
+        print(e)
+        return 1
+    print(f"{args.patch}: clean: {len(patch.blocks)} blocks on {len(patch.files)} sheet(s), "
+          f"{len(prog.net_names)} nets, {prog.n_states} states, {len(prog.loops)} high-gain loop(s)")
+    return 0
+
+
+def cmd_kinds(args) -> int:
+    from .elements import describe_kinds
+    print(describe_kinds())
+    return 0
+
+
+def cmd_cards(args) -> int:
+    from .cards import CardError, card_summary, draw_cards, load_cards
+    try:
+        cards = load_cards(args.card_set, path=args.path)
+    except CardError as e:
+        return _fail(f"arrow-analog: {e}")
+    print(card_summary(cards))
+    if args.plot:
+        files = draw_cards(cards, args.plot)
+        print(f"{len(files)} card plots in {args.plot}")
+    return 0
+
+
+def cmd_bench(args) -> int:
+    from .bench import main as bench_main
+    return bench_main(args)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="arrow-analog",
+                                description="The Avro Arrow flight simulator's analog computer, at its patch panel.")
+    sub = p.add_subparsers(dest="cmd")
+
+    r = sub.add_parser("run", help="run a patch: overload report, recording, strip chart")
+    r.add_argument("patch", nargs="?", help=f"patch file or folder of sheets (default: {DEFAULT_PATCH.relative_to(ROOT)})")
+    r.add_argument("--t-end", type=float, default=DEFAULT_T_END, help="run length, s (default 10)")
+    r.add_argument("--dt", type=float, default=1e-3, help="step, s (default 0.001)")
+    r.add_argument("--method", default="rk4", help="rk4 (default), heun, midpoint or euler")
+    r.add_argument("--every", type=int, default=1, help="record every n-th step")
+    r.add_argument("--set", action="append", metavar="NAME=VALUE", help="set BLOCK.PARAM for this run")
+    r.add_argument("--modes", help="integrator modes at times, e.g. 0:IC,1:OP,5:HOLD")
+    r.add_argument("--nets", help="comma-separated nets to print and plot (default: integrator outputs)")
+    r.add_argument("--out", help="write the recording (.csv or .npz)")
+    r.add_argument("--plot", help="write a strip chart (.png)")
+    r.add_argument("--halt-on-overload", action="store_true", help="stop at the first overload")
+    r.add_argument("--force", action="store_true", help="overwrite --out/--plot files that exist")
+    r.add_argument("--progress", action="store_true", help="always show progress")
+    r.set_defaults(func=cmd_run)
+
+    c = sub.add_parser("check", help="validate a patch; list every problem")
+    c.add_argument("patch")
+    c.set_defaults(func=cmd_check)
+
+    k = sub.add_parser("kinds", help="the element kinds: equations, ports, parameters")
+    k.set_defaults(func=cmd_kinds)
+
+    cd = sub.add_parser("cards", help="list the function cards; --plot DIR draws them")
+    cd.add_argument("--card-set", default="cg29")
+    cd.add_argument("--path", help="a card file of your own")
+    cd.add_argument("--plot", metavar="DIR", help="write one PNG per card here")
+    cd.set_defaults(func=cmd_cards)
+
+    b = sub.add_parser("bench", help="steps per second of the kernel and the oracle; start-up time")
+    b.add_argument("--seconds", type=float, default=60.0, help="simulated seconds for the kernel timing")
+    b.add_argument("--repeat", type=int, default=5)
+    b.set_defaults(func=cmd_bench)
+
+    args = p.parse_args(argv)
+    if args.cmd is None:
+        p.print_help()
+        return 2
+    try:
+        return args.func(args)
+    except KeyboardInterrupt:
+        return _fail("interrupted", 130)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
