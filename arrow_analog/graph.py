@@ -225,7 +225,13 @@ def evaluation_order(g: nx.DiGraph) -> list:
     h = algebraic_graph(g)
     cond = nx.condensation(h)
     order = []
-    for c in nx.lexicographical_topological_sort(cond, key=lambda c: min(cond.nodes[c]["members"])):
+    def key(c):
+        # among the blocks ready to settle, like with like: same kind, same number
+        # of inputs, so that the kernel's branches and inner loops predict well
+        first = min(cond.nodes[c]["members"])
+        b = g.nodes[first]["block"]
+        return f"{b.kind.opcode:02d}{sum(len(t) for t in b.sums.values()):03d}{first}"
+    for c in nx.lexicographical_topological_sort(cond, key=key):
         members = cond.nodes[c]["members"]
         if len(members) == 1 and not h.has_edge(next(iter(members)), next(iter(members))):
             order.append(next(iter(members)))

@@ -32,7 +32,7 @@ MODE_OP, MODE_HOLD, MODE_IC = 0, 1, 2
 DEG = math.pi / 180.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _clip(e):
     if e > MU:
         return MU
@@ -41,7 +41,7 @@ def _clip(e):
     return e
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _interp(tx, ty, s, n, u):
     """Piecewise-linear through (tx, ty)[s:s+n] at u, clamped; exact at the taps."""
     if u <= tx[s]:
@@ -55,7 +55,7 @@ def _interp(tx, ty, s, n, u):
     return ty[j] + (ty[j + 1] - ty[j]) * (u - tx[j]) / (tx[j + 1] - tx[j])
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _wsum(a, i, v):
     s = 0.0
     for k in range(a.in0[i], a.in1[i]):
@@ -64,99 +64,97 @@ def _wsum(a, i, v):
 
 
 @njit(cache=True)
-def _block(a, i, t, v, dem, mem, commit):
-    """Evaluate block i at time t: write its output net(s) in v."""
-    op = a.op[i]
-    k = a.in0[i]
-    p = a.p0[i]
-    if op == SUMMER:
-        e = -_wsum(a, i, v)
-        dem[i] = e
-        v[a.out[i]] = _clip(e)
-    elif op == POT:
-        v[a.out[i]] = a.par[p + 3] * v[a.in_net[k]]
-    elif op == MULTIPLIER:
-        e = a.par[p] * v[a.in_net[k]] * v[a.in_net[k + 1]] / MU
-        dem[i] = e
-        v[a.out[i]] = _clip(e)
-    elif op == CARD:
-        f = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], v[a.shaft[i]])
-        beta = a.par[p + 2]
-        if beta > 0.0:
-            m = abs(f)
-            f = f / (1.0 + m * (1.0 - m) / beta)
-        v[a.out[i]] = f * v[a.in_net[k]]
-    elif op == SERVO:                       # ideal follower
-        e = _wsum(a, i, v)
-        lo = a.par[p + 3]
-        hi = a.par[p + 4]
-        if e < lo:
-            e = lo
-        elif e > hi:
-            e = hi
-        v[a.out[i]] = e
-    elif op == RELAY:
-        e1 = v[a.in_net[k]]
-        h = a.par[p]
-        if h > 0.0:
-            on = mem[i]
-            if e1 > 0.5 * h:
-                on = 1.0
-            elif e1 < -0.5 * h:
-                on = 0.0
-            if commit:
-                mem[i] = on
-        else:
-            on = 1.0 if e1 > 0.0 else 0.0
-        v[a.out[i]] = v[a.in_net[k + 2]] if on > 0.5 else v[a.in_net[k + 1]]
-    elif op == LIMITER:
-        e = v[a.in_net[k]]
-        if e < a.par[p]:
-            e = a.par[p]
-        elif e > a.par[p + 1]:
-            e = a.par[p + 1]
-        v[a.out[i]] = e
-    elif op == DEADZONE:
-        e = v[a.in_net[k]]
-        d = a.par[p]
-        if e > d:
-            v[a.out[i]] = e - d
-        elif e < -d:
-            v[a.out[i]] = e + d
-        else:
-            v[a.out[i]] = 0.0
-    elif op == DIODE:
-        e = v[a.in_net[k]] - a.par[p]
-        if a.par[p + 1] > 0.5:
-            v[a.out[i]] = e if e > 0.0 else 0.0
-        else:
-            v[a.out[i]] = e if e < 0.0 else 0.0
-    elif op == RESOLVER:
-        th = v[a.shaft[i]] * a.par[p] * DEG
-        x = v[a.in_net[k]]
-        y = v[a.in_net[k + 1]]
-        c = math.cos(th)
-        s = math.sin(th)
-        v[a.out[i]] = x * c - y * s
-        v[a.out2[i]] = x * s + y * c
-    elif op == INPUT:
-        if a.aux[i] >= 0:
-            v[a.out[i]] = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], t)
-        else:
-            v[a.out[i]] = a.par[p] * math.sin(2.0 * math.pi * a.par[p + 1] * t + a.par[p + 2] * DEG) + a.par[p + 3]
+def _pass(a, seq, q0, q1, t, v, dem, mem, commit, res):
+    """Evaluate blocks seq[q0:q1] at time t, writing their output nets in v.
 
-
-@njit(cache=True)
-def _body(a, j, t, v, dem, mem, res):
-    """One pass over loop j's body; res gets each tear's residual y/G + sum(N E)."""
+    A high-gain amplifier (met only in a loop's body) writes its residual
+    ``y/G + sum(N E)`` to ``res`` instead.  One call covers a whole run of
+    blocks: the block switch is inline here so that nothing is passed per block.
+    """
     r = 0
-    for q in range(a.lb0[j], a.lb0[j + 1]):
-        i = a.loop_body[q]
-        if a.op[i] == HIGHGAIN:
-            res[r] = v[a.out[i]] / a.par[a.p0[i]] + _wsum(a, i, v)
+    for q in range(q0, q1):
+        i = seq[q]
+        op = a.op[i]
+        k = a.in0[i]
+        p = a.p0[i]
+        if op == SUMMER:
+            e = -_wsum(a, i, v)
+            dem[i] = e
+            v[a.out[i]] = _clip(e)
+        elif op == POT:
+            v[a.out[i]] = a.par[p + 3] * v[a.in_net[k]]
+        elif op == MULTIPLIER:
+            e = a.par[p] * v[a.in_net[k]] * v[a.in_net[k + 1]] / MU
+            dem[i] = e
+            v[a.out[i]] = _clip(e)
+        elif op == CARD:
+            f = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], v[a.shaft[i]])
+            beta = a.par[p + 2]
+            if beta > 0.0:
+                m = abs(f)
+                f = f / (1.0 + m * (1.0 - m) / beta)
+            v[a.out[i]] = f * v[a.in_net[k]]
+        elif op == SERVO:                       # ideal follower
+            e = _wsum(a, i, v)
+            lo = a.par[p + 3]
+            hi = a.par[p + 4]
+            if e < lo:
+                e = lo
+            elif e > hi:
+                e = hi
+            v[a.out[i]] = e
+        elif op == RELAY:
+            e1 = v[a.in_net[k]]
+            h = a.par[p]
+            if h > 0.0:
+                on = mem[i]
+                if e1 > 0.5 * h:
+                    on = 1.0
+                elif e1 < -0.5 * h:
+                    on = 0.0
+                if commit:
+                    mem[i] = on
+            else:
+                on = 1.0 if e1 > 0.0 else 0.0
+            v[a.out[i]] = v[a.in_net[k + 2]] if on > 0.5 else v[a.in_net[k + 1]]
+        elif op == LIMITER:
+            e = v[a.in_net[k]]
+            if e < a.par[p]:
+                e = a.par[p]
+            elif e > a.par[p + 1]:
+                e = a.par[p + 1]
+            v[a.out[i]] = e
+        elif op == DEADZONE:
+            e = v[a.in_net[k]]
+            d = a.par[p]
+            if e > d:
+                v[a.out[i]] = e - d
+            elif e < -d:
+                v[a.out[i]] = e + d
+            else:
+                v[a.out[i]] = 0.0
+        elif op == DIODE:
+            e = v[a.in_net[k]] - a.par[p]
+            if a.par[p + 1] > 0.5:
+                v[a.out[i]] = e if e > 0.0 else 0.0
+            else:
+                v[a.out[i]] = e if e < 0.0 else 0.0
+        elif op == RESOLVER:
+            th = v[a.shaft[i]] * a.par[p] * DEG
+            x = v[a.in_net[k]]
+            y = v[a.in_net[k + 1]]
+            c = math.cos(th)
+            s = math.sin(th)
+            v[a.out[i]] = x * c - y * s
+            v[a.out2[i]] = x * s + y * c
+        elif op == INPUT:
+            if a.aux[i] >= 0:
+                v[a.out[i]] = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], t)
+            else:
+                v[a.out[i]] = a.par[p] * math.sin(2.0 * math.pi * a.par[p + 1] * t + a.par[p + 2] * DEG) + a.par[p + 3]
+        elif op == HIGHGAIN:
+            res[r] = v[a.out[i]] / a.par[p] + _wsum(a, i, v)
             r += 1
-        else:
-            _block(a, i, t, v, dem, mem, False)
 
 
 @njit(cache=True)
@@ -198,16 +196,17 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
     t0 = a.lt0[j]
     n = a.lt0[j + 1] - t0
     J, res, res2, dy, _info = ws
-    _body(a, j, t, v, dem, mem, res)
+    b0, b1 = a.lb0[j], a.lb0[j + 1]
+    _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res)
     for m in range(n):                       # finite-difference Jacobian
         o = a.out[a.loop_tear[t0 + m]]
         y = v[o]
         v[o] = y + LOOP_FD
-        _body(a, j, t, v, dem, mem, res2)
+        _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res2)
         v[o] = y
         for r in range(n):
             J[r, m] = (res2[r] - res[r]) / LOOP_FD
-    _body(a, j, t, v, dem, mem, res)
+    _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res)
     converged = False
     for _it in range(LOOP_MAXIT):        # chord iteration on the one Jacobian
         for r in range(n):
@@ -223,7 +222,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
             break
         for m in range(n):
             v[a.out[a.loop_tear[t0 + m]]] += dy[m]
-        _body(a, j, t, v, dem, mem, res)
+        _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res)
     if not converged:
         return LOOP_DIVERGED
     clipped = False
@@ -235,10 +234,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
             v[a.out[i]] = _clip(y)
             clipped = True
     if clipped or commit:                    # settle the body on the final (clipped) tears
-        for q in range(a.lb0[j], a.lb0[j + 1]):
-            i = a.loop_body[q]
-            if a.op[i] != HIGHGAIN:
-                _block(a, i, t, v, dem, mem, commit)
+        _pass(a, a.loop_body, b0, b1, t, v, dem, mem, commit, res2)
     return OK
 
 
@@ -257,15 +253,20 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
         elif pos > a.par[p + 4]:
             pos = a.par[p + 4]
         v[a.out[i]] = pos
-    for q in range(a.order.shape[0]):
-        i = a.order[q]
-        if i >= 0:
-            _block(a, i, t, v, dem, mem, commit)
-        else:
-            status = _loop(a, -1 - i, t, v, dem, mem, commit, ws)
+    q, n = 0, a.order.shape[0]
+    while q < n:                             # runs of blocks, and the loops between them
+        q1 = q
+        while q1 < n and a.order[q1] >= 0:
+            q1 += 1
+        if q1 > q:
+            _pass(a, a.order, q, q1, t, v, dem, mem, commit, ws[1])
+        if q1 < n:
+            j = -1 - a.order[q1]
+            status = _loop(a, j, t, v, dem, mem, commit, ws)
             if status != OK:
-                ws[4][0] = -1 - i           # which loop failed
+                ws[4][0] = j                 # which loop failed
                 return status
+        q = q1 + 1
     for q in range(a.integ.shape[0]):
         i = a.integ[q]
         s = a.st[i]
