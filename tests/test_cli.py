@@ -1,0 +1,73 @@
+"""The command line: exit codes, no tracebacks, files never overwritten unasked."""
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from arrow_analog.cli import main
+from arrow_analog.recording import Recording
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_run_writes_recording_and_plot_and_refuses_to_overwrite(tmp_path, capsys):
+    out, png = tmp_path / "r.npz", tmp_path / "r.png"
+    args = ["run", str(ROOT / "examples/overload.yaml"), "--t-end", "12", "--out", str(out), "--plot", str(png)]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "Overloads: 2 amplifiers" in text and "A1" in text
+    rec = Recording.load(out)
+    assert rec.volts("x")[-1] == np.float64(rec.volts("x")[-1]) and len(rec.overloads) == 2
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    before = out.read_bytes()
+    assert main(args) == 1                              # exists: refused, untouched
+    assert out.read_bytes() == before
+    assert main(args + ["--force"]) == 0
+
+
+def test_run_csv_has_units_row(tmp_path):
+    out = tmp_path / "r.csv"
+    assert main(["run", str(ROOT / "examples/decay.yaml"), "--t-end", "1", "--every", "100", "--out", str(out)]) == 0
+    rows = out.read_text().splitlines()
+    assert rows[0].startswith("t,") and rows[1].startswith("s,") and len(rows) == 2 + 11
+
+
+def test_set_changes_a_parameter(tmp_path, capsys):
+    assert main(["run", str(ROOT / "examples/decay.yaml"), "--t-end", "1", "--set", "P1.k=0.25", "--nets", "x"]) == 0
+    assert f"{100 * np.exp(-0.25):.4f}" in capsys.readouterr().out
+
+
+def test_check_lists_every_problem_without_traceback(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("blocks:\n  - {name: P1, kind: pot, in: +ref, k: 2, out: x}\n"
+                   "  - {name: A1, kind: summer, in: {nope: 1}, out: y}\n")
+    r = subprocess.run([sys.executable, "-m", "arrow_analog.cli", "check", str(bad)], capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" not in r.stdout + r.stderr
+    assert f"{bad}:2: P1: k = 2 is outside [0, 1]" in r.stdout
+    bad.write_text("blocks:\n  - {name: A1, kind: summer, in: {nope: 1}, out: y}\n")
+    r = subprocess.run([sys.executable, "-m", "arrow_analog.cli", "check", str(bad)], capture_output=True, text=True)
+    assert r.returncode == 1 and "unknown net 'nope'" in r.stdout
+    r = subprocess.run([sys.executable, "-m", "arrow_analog.cli", "check", str(ROOT / "examples/division.yaml")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and "clean" in r.stdout
+
+
+def test_run_of_a_bad_patch_fails_cleanly(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("blocks: [{name: P1, kind: pot, in: +ref, k: 2, out: x}]\n")
+    assert main(["run", str(bad)]) == 1
+    assert "k = 2 is outside" in capsys.readouterr().err
+
+
+def test_cards_lists_and_plots(tmp_path, capsys):
+    assert main(["cards", "--plot", str(tmp_path)]) == 0
+    text = capsys.readouterr().out
+    assert "CL_alpha_R" in text and "blank" in text
+    pngs = sorted(tmp_path.glob("*.png"))
+    assert len(pngs) == 87
+
+
+def test_every_example_runs_from_the_command_line():
+    for f in sorted((ROOT / "examples").glob("*.yaml")):
+        assert main(["run", str(f), "--t-end", "1"]) == 0, f
