@@ -342,12 +342,7 @@ def _load_errata(path: Path, numbers: set) -> dict:
             raise CardError(f"{head}: must be a mapping with keys {', '.join(_ERRATUM_REQUIRED)}")
         if "card" in e:
             head += f" (card {e['card']}, tap {e.get('tap')!r})"
-        unknown = set(e) - _ERRATUM_KEYS
-        if unknown:
-            raise CardError(f"{head}: unknown key(s) {sorted(map(str, unknown))}")
-        missing = [k for k in _ERRATUM_REQUIRED if k not in e]
-        if missing:
-            raise CardError(f"{head}: missing {', '.join(missing)}")
+        _check_keys(e, _ERRATUM_KEYS, _ERRATUM_REQUIRED, head)
         card, tap = e["card"], e["tap"]
         if isinstance(card, bool) or not isinstance(card, int) or card not in numbers:
             raise CardError(f"{head}: card: no card {card!r} in the card file")
@@ -372,6 +367,15 @@ def _load_errata(path: Path, numbers: set) -> dict:
     return out
 
 
+def _check_keys(raw: dict, allowed, required, head: str) -> None:
+    unknown = set(raw) - set(allowed)
+    if unknown:
+        raise CardError(f"{head}: unknown key(s) {sorted(map(str, unknown))}")
+    missing = [k for k in required if k not in raw]
+    if missing:
+        raise CardError(f"{head}: missing {', '.join(missing)}")
+
+
 def _text(raw: dict, key: str, head: str) -> str:
     v = raw.get(key, "")
     if v is None:
@@ -382,12 +386,7 @@ def _text(raw: dict, key: str, head: str) -> str:
 
 
 def _build(raw: dict, head: str, taps_of: dict, errata: dict, card_set: str) -> Card:
-    unknown = set(raw) - _CARD_KEYS
-    if unknown:
-        raise CardError(f"{head}: unknown key(s) {sorted(map(str, unknown))}")
-    missing = [k for k in _CARD_REQUIRED if k not in raw]
-    if missing:
-        raise CardError(f"{head}: missing {', '.join(missing)}")
+    _check_keys(raw, _CARD_KEYS, _CARD_REQUIRED, head)
     n = raw["number"]
     kind = raw["tap_kind"]
     if kind not in TAP_KINDS:

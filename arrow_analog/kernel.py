@@ -42,6 +42,18 @@ def _clip(e):
 
 
 @njit(cache=True, inline='always')
+def _servo_command(a, i, v):
+    """A servo's command: the sum of its inputs, within its shaft stops."""
+    p = a.p0[i]
+    e = _wsum(a, i, v)
+    if e < a.par[p + 3]:
+        return a.par[p + 3]
+    if e > a.par[p + 4]:
+        return a.par[p + 4]
+    return e
+
+
+@njit(cache=True, inline='always')
 def _interp(tx, ty, s, n, u):
     """Piecewise-linear through (tx, ty)[s:s+n] at u, clamped; exact at the taps."""
     if u <= tx[s]:
@@ -95,14 +107,7 @@ def _pass(a, seq, q0, q1, t, v, dem, mem, commit, res):
                 f = f / (1.0 + m * (1.0 - m) / beta)
             v[a.out[i]] = f * v[a.in_net[k]]
         elif op == SERVO:                       # ideal follower
-            e = _wsum(a, i, v)
-            lo = a.par[p + 3]
-            hi = a.par[p + 4]
-            if e < lo:
-                e = lo
-            elif e > hi:
-                e = hi
-            v[a.out[i]] = e
+            v[a.out[i]] = _servo_command(a, i, v)
         elif op == RELAY:
             e1 = v[a.in_net[k]]
             h = a.par[p]
@@ -285,13 +290,9 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
         s = a.st[i]
         p = a.p0[i]
         wn = a.par[p]
-        cmd = _wsum(a, i, v)
+        cmd = _servo_command(a, i, v)
         lo = a.par[p + 3]
         hi = a.par[p + 4]
-        if cmd < lo:
-            cmd = lo
-        elif cmd > hi:
-            cmd = hi
         rate = x[s + 1]
         lim = a.par[p + 2]
         if lim > 0.0:
