@@ -124,7 +124,7 @@ class Machine:
         x = prog.initial_state(par) if x0 is None else np.array(x0, dtype=float)
         if x.shape != (max(prog.n_states, 0),):
             raise ValueError(f"x0 has {x.shape} states, the patch has {prog.n_states}")
-        x = x.copy() if x.size else np.zeros(0)
+        x = x.copy()
         xraw = x.copy()
         ic = prog.initial_state(par)
         mode = np.zeros(max(prog.n_states, 0), dtype=np.int64)
@@ -145,8 +145,6 @@ class Machine:
             from .oracle import run as step_fn
         else:
             raise ValueError("engine is 'numba' or 'oracle'")
-        if x.size == 0:
-            x, xraw = np.zeros(0), np.zeros(0)
         chunk = max(1, min(n_steps, 20000 if engine == "numba" else 500))
         started = time.perf_counter()
         show = progress

@@ -83,9 +83,6 @@ class Net:
     line: int | None = None
     declared: bool = True
 
-    def to_eng(self, volts):
-        return volts / self.scale
-
 
 @dataclass
 class Block:

@@ -4,6 +4,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from arrow_analog.cli import main
 from arrow_analog.recording import Recording
@@ -18,7 +19,8 @@ def test_run_writes_recording_and_plot_and_refuses_to_overwrite(tmp_path, capsys
     text = capsys.readouterr().out
     assert "Overloads: 2 amplifiers" in text and "A1" in text
     rec = Recording.load(out)
-    assert rec.volts("x")[-1] == np.float64(rec.volts("x")[-1]) and len(rec.overloads) == 2
+    assert rec.volts("x")[-1] == pytest.approx(20.0, abs=0.02) and len(rec.overloads) == 2
+    assert {o.element for o in rec.overloads} == {"A1", "I1"}
     assert png.read_bytes()[:4] == b"\x89PNG"
     before = out.read_bytes()
     assert main(args) == 1                              # exists: refused, untouched
