@@ -308,7 +308,7 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
 
 
 @njit(cache=True)
-def _commit(a, n, t, dt, x, xraw, v, dem, mem, mode, k1, ws, ev_n, ev_s, ev_mode, ev, ic,
+def _commit(a, n, t, x, xraw, v, dem, mem, mode, k1, ws, ev_n, ev_s, ev_mode, ev, ic,
             ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row):
     """The first stage of step n: events, IC resets, evaluation, overload latch, recording."""
     while ev[0] < ev_n.shape[0] and ev_n[ev[0]] <= n:
@@ -379,7 +379,7 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
         if n == n1 and not final:
             return OK, n
         t = t0 + n * dt
-        status, fresh = _commit(a, n, t, dt, x, xraw, v, dem, mem, mode, K[0], ws, ev_n, ev_s, ev_mode,
+        status, fresh = _commit(a, n, t, x, xraw, v, dem, mem, mode, K[0], ws, ev_n, ev_s, ev_mode,
                                 ev, ic, ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row)
         if status != OK:
             err[0] = t

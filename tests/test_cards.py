@@ -153,16 +153,20 @@ ARHO_OFF = {35000: (-0.016, -0.010), 80000: (-0.040, -0.030)}
 PRESSURE_OFF = {80000: (0.020, 0.032)}              # .028 vs .0273
 
 
+def _assert_within(rel, tol, exceptions):
+    """|rel| < tol at every altitude tap, except the listed taps, which must fall in their band."""
+    for i, h in enumerate(ALTITUDE_TAPS_FT):
+        if int(h) in exceptions:
+            lo, hi = exceptions[int(h)]
+            assert lo < rel[i] < hi, (h, rel[i])
+        else:
+            assert abs(rel[i]) < tol, (h, rel[i])
+
+
 @pytest.mark.parametrize("n", [86, 87, 89, 90, 91])
 def test_a_rho_cards_against_isa(cg29, n):
     _, ar_isa, _, sigma = _isa()
-    rel = cg29[n].values / ar_isa - 1.0
-    for i, h in enumerate(ALTITUDE_TAPS_FT):
-        if int(h) in ARHO_OFF:
-            lo, hi = ARHO_OFF[int(h)]
-            assert lo < rel[i] < hi, (h, rel[i])
-        else:
-            assert abs(rel[i]) < 0.01, (h, rel[i])
+    _assert_within(cg29[n].values / ar_isa - 1.0, 0.01, ARHO_OFF)
     # Above the tropopause the report's numbers sit between ISA's a (968.1) and its own
     # 972 ft/s: both reproduce them within 1 % at 40-70,000 ft.
     up = [i for i, h in enumerate(ALTITUDE_TAPS_FT) if 40000 <= h <= 70000]
@@ -174,13 +178,7 @@ def test_a_rho_cards_against_isa(cg29, n):
 
 def test_card93_is_pressure_ratio(cg29):
     _, _, p_isa, _ = _isa()
-    rel = cg29[93].values / p_isa - 1.0
-    for i, h in enumerate(ALTITUDE_TAPS_FT):
-        if int(h) in PRESSURE_OFF:
-            lo, hi = PRESSURE_OFF[int(h)]
-            assert lo < rel[i] < hi, (h, rel[i])
-        else:
-            assert abs(rel[i]) < 0.005, (h, rel[i])
+    _assert_within(cg29[93].values / p_isa - 1.0, 0.005, PRESSURE_OFF)
 
 
 def test_a_rho_cards_agree_with_each_other(cg29):
