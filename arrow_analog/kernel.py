@@ -22,6 +22,7 @@ from numba import njit
 
 from .elements import (CARD, DEADZONE, DIODE, HIGHGAIN, INPUT, LIMITER, MACHINE_UNIT, MULTIPLIER,
                        POT, RELAY, RESOLVER, SERVO, SUMMER)
+from .program import HDR
 
 OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
 MU = MACHINE_UNIT
@@ -42,15 +43,19 @@ def _clip(e):
 
 
 @njit(cache=True, inline='always')
+def _between(e, lo, hi):
+    if e < lo:
+        return lo
+    if e > hi:
+        return hi
+    return e
+
+
+@njit(cache=True, inline='always')
 def _servo_command(a, i, v):
     """A servo's command: the sum of its inputs, within its shaft stops."""
     p = a.p0[i]
-    e = _wsum(a, i, v)
-    if e < a.par[p + 3]:
-        return a.par[p + 3]
-    if e > a.par[p + 4]:
-        return a.par[p + 4]
-    return e
+    return _between(_wsum(a, i, v), a.par[p + 3], a.par[p + 4])
 
 
 @njit(cache=True, inline='always')
@@ -76,41 +81,58 @@ def _wsum(a, i, v):
 
 
 @njit(cache=True)
-def _pass(a, seq, q0, q1, t, v, dem, mem, commit, res):
-    """Evaluate blocks seq[q0:q1] at time t, writing their output nets in v.
+def _exec(a, pc, pc1, pf, t, v, dem, mem, commit, res):
+    """Run the patch program ``a.code[pc:pc1]`` at time t, writing output nets in v.
 
-    A high-gain amplifier (met only in a loop's body) writes its residual
-    ``y/G + sum(N E)`` to ``res`` instead.  One call covers a whole run of
-    blocks: the block switch is inline here so that nothing is passed per block.
+    Each record is ``op, block, out, n, p0, aux, aux2`` and then its n input
+    nets; the gains of summing inputs follow in ``a.gain`` from ``pf`` on.  The
+    records lie in the order the blocks settle, so the kernel reads them
+    straight through.  A high-gain amplifier (met only in a loop's body)
+    writes its residual ``y/G + sum(N E)`` to ``res`` instead of an output.
     """
+    code = a.code
+    par = a.par
+    gain = a.gain
+    tab_x = a.tab_x
+    tab_y = a.tab_y
     r = 0
-    for q in range(q0, q1):
-        i = seq[q]
-        op = a.op[i]
-        k = a.in0[i]
-        p = a.p0[i]
+    while pc < pc1:
+        op = code[pc]
+        i = code[pc + 1]
+        out = code[pc + 2]
+        n = code[pc + 3]
+        p = code[pc + 4]
+        q = pc + HDR
+        pc = q + n
         if op == SUMMER:
-            e = -_wsum(a, i, v)
-            dem[i] = e
-            v[a.out[i]] = _clip(e)
+            s = 0.0
+            for k in range(n):
+                s += gain[pf + k] * v[code[q + k]]
+            pf += n
+            dem[i] = -s
+            v[out] = _clip(-s)
         elif op == POT:
-            v[a.out[i]] = a.par[p + 3] * v[a.in_net[k]]
+            v[out] = par[p + 3] * v[code[q]]
         elif op == MULTIPLIER:
-            e = a.par[p] * v[a.in_net[k]] * v[a.in_net[k + 1]] / MU
+            e = par[p] * v[code[q]] * v[code[q + 1]] / MU
             dem[i] = e
-            v[a.out[i]] = _clip(e)
+            v[out] = _clip(e)
         elif op == CARD:
-            f = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], v[a.shaft[i]])
-            beta = a.par[p + 2]
+            f = _interp(tab_x, tab_y, code[q - 2], code[q - 1], v[code[q + 1]])
+            beta = par[p + 2]
             if beta > 0.0:
                 m = abs(f)
                 f = f / (1.0 + m * (1.0 - m) / beta)
-            v[a.out[i]] = f * v[a.in_net[k]]
+            v[out] = f * v[code[q]]
         elif op == SERVO:                       # ideal follower
-            v[a.out[i]] = _servo_command(a, i, v)
+            s = 0.0
+            for k in range(n):
+                s += gain[pf + k] * v[code[q + k]]
+            pf += n
+            v[out] = _between(s, par[p + 3], par[p + 4])
         elif op == RELAY:
-            e1 = v[a.in_net[k]]
-            h = a.par[p]
+            e1 = v[code[q]]
+            h = par[p]
             if h > 0.0:
                 on = mem[i]
                 if e1 > 0.5 * h:
@@ -121,44 +143,43 @@ def _pass(a, seq, q0, q1, t, v, dem, mem, commit, res):
                     mem[i] = on
             else:
                 on = 1.0 if e1 > 0.0 else 0.0
-            v[a.out[i]] = v[a.in_net[k + 2]] if on > 0.5 else v[a.in_net[k + 1]]
+            v[out] = v[code[q + 2]] if on > 0.5 else v[code[q + 1]]
         elif op == LIMITER:
-            e = v[a.in_net[k]]
-            if e < a.par[p]:
-                e = a.par[p]
-            elif e > a.par[p + 1]:
-                e = a.par[p + 1]
-            v[a.out[i]] = e
+            v[out] = _between(v[code[q]], par[p], par[p + 1])
         elif op == DEADZONE:
-            e = v[a.in_net[k]]
-            d = a.par[p]
+            e = v[code[q]]
+            d = par[p]
             if e > d:
-                v[a.out[i]] = e - d
+                v[out] = e - d
             elif e < -d:
-                v[a.out[i]] = e + d
+                v[out] = e + d
             else:
-                v[a.out[i]] = 0.0
+                v[out] = 0.0
         elif op == DIODE:
-            e = v[a.in_net[k]] - a.par[p]
-            if a.par[p + 1] > 0.5:
-                v[a.out[i]] = e if e > 0.0 else 0.0
+            e = v[code[q]] - par[p]
+            if par[p + 1] > 0.5:
+                v[out] = e if e > 0.0 else 0.0
             else:
-                v[a.out[i]] = e if e < 0.0 else 0.0
+                v[out] = e if e < 0.0 else 0.0
         elif op == RESOLVER:
-            th = v[a.shaft[i]] * a.par[p] * DEG
-            x = v[a.in_net[k]]
-            y = v[a.in_net[k + 1]]
+            th = v[code[q + 2]] * par[p] * DEG
+            x = v[code[q]]
+            y = v[code[q + 1]]
             c = math.cos(th)
-            s = math.sin(th)
-            v[a.out[i]] = x * c - y * s
-            v[a.out2[i]] = x * s + y * c
+            sn = math.sin(th)
+            v[out] = x * c - y * sn
+            v[code[q - 2]] = x * sn + y * c
         elif op == INPUT:
-            if a.aux[i] >= 0:
-                v[a.out[i]] = _interp(a.tab_x, a.tab_y, a.aux[i], a.aux2[i], t)
+            if code[q - 2] >= 0:
+                v[out] = _interp(tab_x, tab_y, code[q - 2], code[q - 1], t)
             else:
-                v[a.out[i]] = a.par[p] * math.sin(2.0 * math.pi * a.par[p + 1] * t + a.par[p + 2] * DEG) + a.par[p + 3]
+                v[out] = par[p] * math.sin(2.0 * math.pi * par[p + 1] * t + par[p + 2] * DEG) + par[p + 3]
         elif op == HIGHGAIN:
-            res[r] = v[a.out[i]] / a.par[p] + _wsum(a, i, v)
+            s = 0.0
+            for k in range(n):
+                s += gain[pf + k] * v[code[q + k]]
+            pf += n
+            res[r] = v[out] / par[p] + s
             r += 1
 
 
@@ -201,17 +222,17 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
     t0 = a.lt0[j]
     n = a.lt0[j + 1] - t0
     J, res, res2, dy, _info = ws
-    b0, b1 = a.lb0[j], a.lb0[j + 1]
-    _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res)
+    b0, b1, f0 = a.loop_pc[j, 0], a.loop_pc[j, 1], a.loop_pc[j, 2]
+    _exec(a, b0, b1, f0, t, v, dem, mem, False, res)
     for m in range(n):                       # finite-difference Jacobian
         o = a.out[a.loop_tear[t0 + m]]
         y = v[o]
         v[o] = y + LOOP_FD
-        _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res2)
+        _exec(a, b0, b1, f0, t, v, dem, mem, False, res2)
         v[o] = y
         for r in range(n):
             J[r, m] = (res2[r] - res[r]) / LOOP_FD
-    _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res)
+    _exec(a, b0, b1, f0, t, v, dem, mem, False, res)
     converged = False
     for _it in range(LOOP_MAXIT):        # chord iteration on the one Jacobian
         for r in range(n):
@@ -227,7 +248,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
             break
         for m in range(n):
             v[a.out[a.loop_tear[t0 + m]]] += dy[m]
-        _pass(a, a.loop_body, b0, b1, t, v, dem, mem, False, res)
+        _exec(a, b0, b1, f0, t, v, dem, mem, False, res)
     if not converged:
         return LOOP_DIVERGED
     clipped = False
@@ -239,7 +260,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
             v[a.out[i]] = _clip(y)
             clipped = True
     if clipped or commit:                    # settle the body on the final (clipped) tears
-        _pass(a, a.loop_body, b0, b1, t, v, dem, mem, commit, res2)
+        _exec(a, b0, b1, f0, t, v, dem, mem, commit, res2)
     return OK
 
 
@@ -258,20 +279,15 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
         elif pos > a.par[p + 4]:
             pos = a.par[p + 4]
         v[a.out[i]] = pos
-    q, n = 0, a.order.shape[0]
-    while q < n:                             # runs of blocks, and the loops between them
-        q1 = q
-        while q1 < n and a.order[q1] >= 0:
-            q1 += 1
-        if q1 > q:
-            _pass(a, a.order, q, q1, t, v, dem, mem, commit, ws[1])
-        if q1 < n:
-            j = -1 - a.order[q1]
+    for g in range(a.segments.shape[0]):    # runs of records, and the loops between them
+        j = a.segments[g, 3]
+        if j < 0:
+            _exec(a, a.segments[g, 0], a.segments[g, 1], a.segments[g, 2], t, v, dem, mem, commit, ws[1])
+        else:
             status = _loop(a, j, t, v, dem, mem, commit, ws)
             if status != OK:
                 ws[4][0] = j                 # which loop failed
                 return status
-        q = q1 + 1
     for q in range(a.integ.shape[0]):
         i = a.integ[q]
         s = a.st[i]

@@ -5,24 +5,28 @@ namedtuple of numpy arrays (the kernel's only argument besides its work
 space) and keeps, in :class:`Program`, the names that map back to them:
 net indices, block indices, parameter slots, integrator states.
 
-Layout, one row per block ``i``:
+Per block ``i`` (what the bookkeeping needs: states, overloads, parameters):
 
 =========  ===========================================================
 ``op``     the kind's opcode (:mod:`arrow_analog.elements`)
-``out``    output net index (``out2``: the resolver's second output)
+``out``    output net index
 ``in0``    first term of the block's inputs in ``in_net``/``in_gain``
 ``in1``    one past its last term
 ``p0``     first parameter slot in ``par`` (the kind's params, in order,
            then derived slots: a pot's loaded fraction, a card's β)
-``shaft``  net index of the servo shaft it reads, or -1
 ``st``     state index (integrator; servo position, velocity), or -1
 ``aux``    table start (card, input), control net (integrator)
 ``aux2``   table length (card, input), control mode (integrator)
 =========  ===========================================================
 
-``order`` lists blocks in the order they settle; an entry ``-1 - j`` solves
-loop ``j``: its body ``loop_body[lb0[j]:lb0[j+1]]``, its tear variables (the
-high-gain amplifiers) ``loop_tear[lt0[j]:lt0[j+1]]``.
+The *patch program* ``code`` is what the kernel reads at every evaluation:
+one record per block, in the order the blocks settle, ``op, block, out, n,
+p0, aux, aux2`` followed by the block's n input nets (a card's or
+resolver's shaft last; a resolver's second output in ``aux``).  The gains of
+summing inputs follow one another in ``gain``.  ``segments`` rows are
+``(pc0, pc1, pf0, -1)``, a run of records, or ``(0, 0, 0, j)``, solve loop j,
+whose body is the records ``loop_pc[j]`` = ``(pc0, pc1, pf0)`` and whose tear
+variables (the high-gain amplifiers) are ``loop_tear[lt0[j]:lt0[j+1]]``.
 """
 from __future__ import annotations
 
@@ -37,11 +41,14 @@ from .graph import evaluation_order, net_of, patch_graph, validate
 from .netlist import Patch, PatchError, Problem, signal_points
 
 Arrays = namedtuple("Arrays", [
-    "op", "out", "out2", "in0", "in1", "p0", "shaft", "st", "aux", "aux2",
+    "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
     "in_net", "in_gain", "par", "tab_x", "tab_y",
-    "order", "loop_body", "lb0", "loop_tear", "lt0",
+    "code", "gain", "segments", "loop_pc", "loop_tear", "lt0",
     "integ", "servos", "amps", "amp_int",
 ])
+
+#: ints in a record's header in ``code``: op, block, out, n, p0, aux, aux2 (then n input nets)
+HDR = 7
 
 OP, HOLD, IC = 0, 1, 2
 MODES = {"OP": OP, "HOLD": HOLD, "IC": IC}
@@ -193,29 +200,51 @@ def compile_patch(patch: Patch, cards=None) -> Program:
     if problems:
         raise PatchError(problems)
 
-    # evaluation order; stateful blocks are set from their state, not evaluated
-    order_idx, body, lb0, tears, lt0, loops, order_names = [], [], [0], [], [0], [], []
+    # the patch program: one record per block in the order they settle;
+    # stateful blocks are set from their state, not evaluated
+    code, gains, segments, loop_pc, tears, lt0, loops, order_names = [], [], [], [], [], [0], [], []
+
+    def emit(i):
+        """Append block i's record: header, input nets; its summing gains to ``gains``."""
+        k0, k1 = int(cols["in0"][i]), int(cols["in1"][i])
+        aux, aux2 = int(cols["aux"][i]), int(cols["aux2"][i])
+        nets = [int(n) for n in in_net[k0:k1]]
+        op = int(cols["op"][i])
+        if op in (E.CARD, E.RESOLVER):
+            nets.append(int(cols["shaft"][i]))
+        if op == E.RESOLVER:
+            aux = int(cols["out2"][i])
+        if op in (E.SUMMER, E.SERVO, E.HIGHGAIN):
+            gains.extend(in_gain[k0:k1])
+        code.extend([op, i, int(cols["out"][i]), len(nets), int(cols["p0"][i]), aux, aux2] + nets)
+
     for item in order:
         if isinstance(item, tuple):
             _, names, tear_names = item
-            order_idx.append(-1 - len(loops))
-            body.extend(block_index[n] for n in names)
-            lb0.append(len(body))
+            pc0, pf0 = len(code), len(gains)
+            for n in names:
+                emit(block_index[n])
+            loop_pc.append((pc0, len(code), pf0))
+            segments.append((0, 0, 0, len(loops)))
             tears.extend(block_index[n] for n in tear_names)
             lt0.append(len(tears))
             loops.append((names, tear_names))
             order_names.append(("loop", names, tear_names))
         elif not g.nodes[item]["stateful"]:
-            order_idx.append(block_index[item])
+            if not segments or segments[-1][3] >= 0:
+                segments.append((len(code), len(code), len(gains), -1))
+            emit(block_index[item])
+            segments[-1] = (segments[-1][0], len(code), segments[-1][2], -1)
             order_names.append(item)
 
     amps = [i for i, n in enumerate(block_names) if patch.blocks[n].kind.amplifier]
     i64 = lambda xs: np.asarray(xs, dtype=np.int64)  # noqa: E731
     f64 = lambda xs: np.asarray(xs, dtype=np.float64)  # noqa: E731
     arrays = Arrays(
-        **cols,
+        **{c: v for c, v in cols.items() if c not in ("shaft", "out2")},
         in_net=i64(in_net), in_gain=f64(in_gain), par=f64(par), tab_x=f64(tab_x), tab_y=f64(tab_y),
-        order=i64(order_idx), loop_body=i64(body), lb0=i64(lb0), loop_tear=i64(tears), lt0=i64(lt0),
+        code=i64(code), gain=f64(gains), segments=i64(segments).reshape(-1, 4),
+        loop_pc=i64(loop_pc).reshape(-1, 3), loop_tear=i64(tears), lt0=i64(lt0),
         integ=i64([i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]),
         servos=i64([i for i in range(nb) if cols["op"][i] == E.SERVO and cols["st"][i] >= 0]),
         amps=i64(amps),
