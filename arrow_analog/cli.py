@@ -141,6 +141,22 @@ def cmd_cards(args) -> int:
     return 0
 
 
+def cmd_trim(args) -> int:
+    from .flight.modes import modes, modes_table
+    from .flight.reference import Reference
+    from .flight.trim import NoTrim, trim
+    ref = Reference()
+    try:
+        tr = trim(args.mach, args.alt, ref)
+    except NoTrim as e:
+        return _fail(str(e))
+    print("engineering-units reference (the Arrow patch's yardstick):")
+    print(tr.report())
+    if args.cmd == "modes":
+        print(modes_table(modes(ref, tr)))
+    return 0
+
+
 def cmd_bench(args) -> int:
     from .bench import main as bench_main
     return bench_main(args)
@@ -179,6 +195,13 @@ def main(argv=None) -> int:
     cd.add_argument("--path", help="a card file of your own")
     cd.add_argument("--plot", metavar="DIR", help="write one PNG per card here")
     cd.set_defaults(func=cmd_cards)
+
+    for name, what in (("trim", "trim for steady level flight at a Mach number and altitude"),
+                       ("modes", "trim, linearize and print the modes")):
+        tp = sub.add_parser(name, help=what)
+        tp.add_argument("--mach", type=float, default=0.9)
+        tp.add_argument("--alt", type=float, default=30000.0, help="altitude, ft")
+        tp.set_defaults(func=cmd_trim)
 
     b = sub.add_parser("bench", help="steps per second of the kernel and the oracle; start-up time")
     b.add_argument("--seconds", type=float, default=60.0, help="simulated seconds for the kernel timing")

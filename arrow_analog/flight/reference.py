@@ -1,0 +1,176 @@
+"""The Arrow's equations of motion in engineering units, the cards read as the machine reads them.
+
+This is the yardstick the patch is checked against: sheet 1's equations,
+written directly in feet, seconds and degrees, integrated with scipy's
+``solve_ivp`` at tight tolerance.  Every aerodynamic function is taken from
+the function cards exactly as a card delivers it: piecewise linear between
+its taps, clamped at the ends, the damping cards giving M × derivative as
+tabulated (so the reference and the machine share the cards' approximation,
+not only their data).
+
+So far the longitudinal equations (lift, drag, pitch, altitude; sheets 3.1,
+3.2, 3.4, 3.7, 3.8): state ``V`` (ft/s), ``alpha`` (deg), ``q`` (deg/s),
+``theta`` (deg), ``h`` (ft); controls elevator ``de`` (deg, positive
+trailing edge down) and power lever ``pla`` (0..1 a fraction of military
+thrust, 1..2 military to full afterburner).
+
+Equations (sheet 1, repaired; each repair named):
+
+* ``V' = V α (α' - q)/57.3² - g sin θ + (T cos i + F_x)/m`` — the OCR's
+  "g θ/57.3" is read as g sin θ (the component of weight along the flight
+  path); i, the thrust inclination, is not given and is taken as 0.
+* ``α' = q + (57.3/V) (g cos θ cos φ - V' α/57.3 + F_z/m)`` — the OCR's
+  "α̈" is α'.  V' and α' depend on each other; both are solved together.
+* ``q' = 57.3 ΣM / I_y`` (the thrust-offset term 57.3 e T / I_y: e not given, 0).
+* ``θ' = q``; ``h' = V (sin θ - (α/57.3) cos θ)`` (sheet 3.7, β = φ = 0).
+* Lift and drag resolve into body axes with small α, as the 57.3 factors of
+  the report do: ``F_z = -L - D α/57.3``, ``F_x = L α/57.3 - D``.
+
+Coefficients (sheet 1 and the card table; card numbers in brackets):
+
+* ``CL = CLαE (α - α0E)/57.3 + CLδeE δe/57.3`` with
+  ``CLαE = [2] - [3]·g1[66]``, ``α0E = [58] - [59]·g2[92]``,
+  ``CLδeE = [4] - [5]·g3[67]``;
+* ``CD = [6] + [7] CL² + 2 [8] CL + [9] CL δe + [10] δe²``
+  (C(CL+E)² = C CL² + 2 CE CL + CE², card 6 being CD0 + CE²);
+* ``CM = [13] - [14]·g9[68] - [15]·CLα + ([16] - [17]·g10[69]) δe/57.3 + [60] δe²``
+  where ``CLα = CLαE (α - α0E)/57.3`` is the α part of the lift (card 15's
+  input "40 CL(α)") and card 15 is (a.c. - c.g.)/c̄, so its moment is nose-down;
+* pitch damping, as the cards deliver it (M × derivative, excited by aρ/a0ρ0):
+  ``q'_damp = 1.907 (aρ/a0ρ0) ([18] q + [19] α')`` deg/s²;
+* static moment and forces on ``Q = ½ γ P0 (P/P0)[93] M²`` with
+  ``M = V (1/a)[84]``;
+* thrust, per engine, ``[76] + [77] M + [78] M²`` (military) and
+  ``[79] + [80] M + [81] M² + [82] M³`` (afterburner), two engines.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import aircraft as ac
+
+STATE = ("V", "alpha", "q", "theta", "h")
+UNITS = {"V": "ft/s", "alpha": "deg", "q": "deg/s", "theta": "deg", "h": "ft"}
+K_PITCH_DAMP = ac.SHEET_NOTES["S c^2 a0 rho0 / 4 Iy"]      # 1.907
+K_PITCH = ac.SHEET_NOTES["S P0 gamma c / 2 Iy"]            # 140.78
+
+
+@dataclass(frozen=True)
+class Controls:
+    """Elevator (deg) and power lever (0..1 military fraction, 1..2 into afterburner)."""
+
+    de: float = 0.0
+    pla: float = 1.0
+    thrust: float | None = None     # lb: when given, the thrust itself (trim solves for it)
+
+
+class Reference:
+    """The longitudinal equations of motion, in engineering units, on a card set."""
+
+    def __init__(self, cards=None):
+        if cards is None:
+            from ..cards import load_cards
+            cards = load_cards("cg29")
+        self.cards = cards
+        self._tab = {}
+        for n, c in cards.items():
+            if not c.blank:
+                # what the card delivers, per unit of its scale: M x value on the damping cards
+                self._tab[n] = (np.asarray(c.taps, float), np.asarray(c.fractions, float) / c.scale)
+
+    def f(self, n: int, x: float) -> float:
+        """Card n's function at x (Mach or feet), piecewise linear and clamped, as on the machine."""
+        taps, vals = self._tab[n]
+        return float(np.interp(x, taps, vals))
+
+    # ------------------------------------------------------------------ pieces
+    def atmosphere(self, h):
+        """(1/a s/ft, P/P0, aρ/a0ρ0) from cards 84, 93, 86."""
+        return self.f(84, h), self.f(93, h), self.f(86, h)
+
+    def mach(self, V, h):
+        return V * self.f(84, h)
+
+    def lift(self, M, h, alpha, de):
+        """(CL, CL from α alone, CLαE per rad, α0E deg)."""
+        cla = self.f(2, M) - self.f(3, M) * self.f(66, h)
+        a0 = self.f(58, M) - self.f(59, M) * self.f(92, h)
+        cld = self.f(4, M) - self.f(5, M) * self.f(67, h)
+        cl_alpha = cla * (alpha - a0) / ac.DEG
+        return cl_alpha + cld * de / ac.DEG, cl_alpha, cla, a0
+
+    def drag(self, M, CL, de):
+        return (self.f(6, M) + self.f(7, M) * CL * CL + 2.0 * self.f(8, M) * CL
+                + self.f(9, M) * CL * de + self.f(10, M) * de * de)
+
+    def moment(self, M, h, cl_alpha, de):
+        """The static pitching-moment coefficient (damping apart)."""
+        cm0 = self.f(13, M) - self.f(14, M) * self.f(68, h)
+        cmd = self.f(16, M) - self.f(17, M) * self.f(69, h)
+        return cm0 - self.f(15, M) * cl_alpha + cmd * de / ac.DEG + self.f(60, M) * de * de
+
+    def thrust(self, M, h, pla):
+        """Total thrust, lb, of both engines at power lever ``pla``."""
+        mil = self.f(76, h) + self.f(77, h) * M + self.f(78, h) * M * M
+        ab = self.f(79, h) + self.f(80, h) * M + self.f(81, h) * M * M + self.f(82, h) * M ** 3
+        per_engine = pla * mil if pla <= 1.0 else mil + (pla - 1.0) * (ab - mil)
+        return ac.ENGINES * per_engine
+
+    def thrust_limits(self, M, h):
+        """(military, full afterburner) thrust, lb."""
+        return self.thrust(M, h, 1.0), self.thrust(M, h, 2.0)
+
+    # ------------------------------------------------------------------ equations
+    def derivatives(self, x, u: Controls) -> np.ndarray:
+        """d/dt of (V, α, q, θ, h) at state x under controls u."""
+        V, alpha, q, theta, h = x
+        inv_a, p_ratio, arho = self.atmosphere(h)
+        M = V * inv_a
+        Qs = 0.5 * ac.GAMMA * ac.P0 * p_ratio * M * M * ac.S
+        CL, cl_alpha, _, _ = self.lift(M, h, alpha, u.de)
+        CD = self.drag(M, CL, u.de)
+        L, D = Qs * CL, Qs * CD
+        T = self.thrust(M, h, u.pla) if u.thrust is None else u.thrust
+        fz = -L - D * alpha / ac.DEG
+        fx = L * alpha / ac.DEG - D
+        th = theta / ac.DEG
+        A = V * alpha / ac.DEG**2
+        Bv = -ac.G * math.sin(th) + (T + fx) / ac.MASS - A * q
+        C = q + ac.DEG / V * (ac.G * math.cos(th) + fz / ac.MASS)
+        Vdot = (A * C + Bv) / (1.0 + A * alpha / V)
+        adot = C - alpha / V * Vdot
+        cm = self.moment(M, h, cl_alpha, u.de)
+        qdot = (ac.DEG * K_PITCH * p_ratio * M * M * cm
+                + K_PITCH_DAMP * arho * (self.f(18, M) * q + self.f(19, M) * adot))
+        hdot = V * (math.sin(th) - alpha / ac.DEG * math.cos(th))
+        return np.array([Vdot, adot, qdot, q, hdot])
+
+    def outputs(self, x, u: Controls) -> dict:
+        """Derived quantities: Mach, CL, CD, CM, thrust, normal load factor."""
+        V, alpha, q, theta, h = x
+        M = self.mach(V, h)
+        _, p_ratio, _ = self.atmosphere(h)
+        CL, cl_alpha, _, _ = self.lift(M, h, alpha, u.de)
+        CD = self.drag(M, CL, u.de)
+        Qs = 0.5 * ac.GAMMA * ac.P0 * p_ratio * M * M * ac.S
+        fz = -Qs * CL - Qs * CD * alpha / ac.DEG
+        return {"M": M, "CL": CL, "CD": CD, "CM": self.moment(M, h, cl_alpha, u.de),
+                "T": self.thrust(M, h, u.pla), "nz": -fz / (ac.MASS * ac.G), "q_dyn": Qs / ac.S}
+
+    def simulate(self, x0, t_end, controls, t_eval=None, rtol=1e-10, atol=1e-9):
+        """Integrate from x0 for t_end seconds; ``controls(t) -> Controls`` (or a Controls).
+
+        Returns (t, X) with X of shape (len(t), 5).  solve_ivp's DOP853 at tight
+        tolerance; the card functions' kinks and any control steps are handled
+        by limiting the step to 5 ms so no corner is stepped over blind.
+        """
+        from scipy.integrate import solve_ivp
+        u = controls if callable(controls) else (lambda t, c=controls: c)
+        sol = solve_ivp(lambda t, x: self.derivatives(x, u(t)), (0.0, t_end), np.asarray(x0, float),
+                        method="DOP853", rtol=rtol, atol=atol, t_eval=t_eval, max_step=5e-3)
+        if not sol.success:
+            raise RuntimeError(f"reference integration failed: {sol.message}")
+        return sol.t, sol.y.T

@@ -1,0 +1,82 @@
+"""Trim: steady, wings-level flight at a Mach number and altitude.
+
+Unknowns α, elevator, power lever and θ; conditions V' = α' = q' = h' = 0
+with q = 0.  Where no trim exists, :class:`NoTrim` says why: not enough
+thrust even in full afterburner, or an α beyond what the machine can hold.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import aircraft as ac
+from .reference import Controls, Reference
+
+ALPHA_MAX = 25.0       # deg: beyond it the cards (linear in α) are no longer the aircraft
+
+
+class NoTrim(ValueError):
+    """No steady level flight here; the message says why."""
+
+
+@dataclass(frozen=True)
+class Trim:
+    mach: float
+    h: float
+    V: float
+    alpha: float
+    de: float
+    pla: float
+    theta: float
+    thrust: float
+    drag: float
+    CL: float
+
+    @property
+    def state(self) -> np.ndarray:
+        return np.array([self.V, self.alpha, 0.0, self.theta, self.h])
+
+    @property
+    def controls(self) -> Controls:
+        return Controls(de=self.de, pla=self.pla)
+
+    def report(self) -> str:
+        return (f"trim at M {self.mach:g}, {self.h:,.0f} ft: V = {self.V:.2f} ft/s, "
+                f"α = {self.alpha:.4f}°, θ = {self.theta:.4f}°, δe = {self.de:.4f}°, "
+                f"power lever = {self.pla:.4f} ({'afterburner' if self.pla > 1 else 'military fraction'}), "
+                f"thrust = {self.thrust:,.0f} lb, CL = {self.CL:.4f}")
+
+
+def trim(mach: float, h: float, ref: Reference | None = None) -> Trim:
+    """Trim the reference aircraft for level flight at ``mach`` and ``h`` ft."""
+    from scipy.optimize import fsolve
+
+    ref = ref or Reference()
+    inv_a, _, _ = ref.atmosphere(h)
+    V = mach / inv_a
+
+    def residual(z):
+        alpha, de, thrust, theta = z
+        d = ref.derivatives([V, alpha, 0.0, theta, h], Controls(de, thrust=thrust * 1000.0))
+        return [d[0] / 10.0, d[1], d[2], d[4] / 10.0]
+
+    z, _info, ier, msg = fsolve(residual, [3.0, 0.0, 5.0, 3.0], full_output=True, xtol=1e-13)
+    alpha, de, thrust, theta = (float(v) for v in z)
+    where = f"no level-flight trim at M {mach:g}, {h:,.0f} ft"
+    if ier != 1 or np.max(np.abs(residual(z))) > 1e-8:
+        raise NoTrim(f"{where}: the solver did not converge ({' '.join(msg.split())})")
+    if abs(alpha) > ALPHA_MAX:
+        raise NoTrim(f"{where}: it needs α = {alpha:.1f}°, beyond the cards' {ALPHA_MAX:g}°")
+    thrust *= 1000.0
+    T_mil, T_ab = ref.thrust_limits(mach, h)
+    if thrust > T_ab:
+        raise NoTrim(f"{where}: level flight needs {thrust:,.0f} lb of thrust; military gives "
+                     f"{T_mil:,.0f} lb, full afterburner {T_ab:,.0f} lb")
+    if thrust < 0:
+        raise NoTrim(f"{where}: it needs negative thrust ({thrust:,.0f} lb): the aircraft would dive")
+    # the power lever that gives that thrust: linear in military, then in afterburner
+    pla = thrust / T_mil if thrust <= T_mil else 1.0 + (thrust - T_mil) / (T_ab - T_mil)
+    out = ref.outputs([V, alpha, 0.0, theta, h], Controls(de, pla))
+    return Trim(mach=mach, h=h, V=V, alpha=alpha, de=de, pla=pla, theta=theta, thrust=out["T"],
+                drag=out["CD"] * out["q_dyn"] * ac.S, CL=out["CL"])
