@@ -1,7 +1,7 @@
 """Sheet 1 of report 70/Sim/14: the aircraft and sea-level constants.
 
->>> round(SHEET_NOTES["S c^2 a0 rho0 / 4 Iy"], 3)
-1.907
+>>> round(SHEET_NOTES["S c^2 a0 rho0 / 4 Iy"], 3), PRINTED_NOTES["S c^2 a0 rho0 / 4 Iy"]
+(1.91, 1.907)
 """
 from __future__ import annotations
 
@@ -32,4 +32,12 @@ SHEET_NOTES = {
     "S b^2 a0 rho0 / 4 Iz": S * B**2 * A0 * RHO0 / (4 * IZ),
     "S P0 gamma b / 2 Iz": S * P0 * GAMMA * B / (2 * IZ),
     "S P0 gamma c / 2 Iy": S * P0 * GAMMA * CBAR / (2 * IY),
+}
+
+#: the same constants as the sheets print them: the settings the machine was patched with
+PRINTED_NOTES = {
+    "S c^2 a0 rho0 / 4 Iy": 1.907,
+    "S b^2 a0 rho0 / 4 Iz": 4.485,
+    "S P0 gamma b / 2 Iz": 200.25,
+    "S P0 gamma c / 2 Iy": 140.78,
 }

@@ -54,8 +54,9 @@ from . import aircraft as ac
 
 STATE = ("V", "alpha", "q", "theta", "h")
 UNITS = {"V": "ft/s", "alpha": "deg", "q": "deg/s", "theta": "deg", "h": "ft"}
-K_PITCH_DAMP = ac.SHEET_NOTES["S c^2 a0 rho0 / 4 Iy"]      # 1.907
-K_PITCH = ac.SHEET_NOTES["S P0 gamma c / 2 Iy"]            # 140.78
+# the sheets' constants as printed (the machine's pot settings), not recomputed
+K_PITCH_DAMP = ac.PRINTED_NOTES["S c^2 a0 rho0 / 4 Iy"]    # 1.907
+K_PITCH = ac.PRINTED_NOTES["S P0 gamma c / 2 Iy"]          # 140.78
 
 
 @dataclass(frozen=True)
