@@ -264,8 +264,9 @@ KINDS: dict[str, Kind] = {
         ),
         Kind(
             "input", INPUT, "external input (time function or table of points)",
-            "E_o = s(t)",
+            "E_o = offset + s(t)",
             (), _OUT,
+            (Param("offset", 0.0, "added to the signal, V (a trim setting, say)"),),
             options=("signal", "units"),
             doc="signal: one of\n"
                 "  {constant: v} | {step: {t, v, v0}} | {ramp: {t0, t1, v0, v1}}\n"

@@ -171,9 +171,9 @@ def _exec(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             v[code[q - 2]] = x * sn + y * c
         elif op == INPUT:
             if code[q - 2] >= 0:
-                v[out] = _interp(tab_x, tab_y, code[q - 2], code[q - 1], t)
+                v[out] = par[p] + _interp(tab_x, tab_y, code[q - 2], code[q - 1], t)
             else:
-                v[out] = par[p] * math.sin(2.0 * math.pi * par[p + 1] * t + par[p + 2] * DEG) + par[p + 3]
+                v[out] = par[p] + par[p + 1] * math.sin(2.0 * math.pi * par[p + 2] * t + par[p + 3] * DEG) + par[p + 4]
         elif op == HIGHGAIN:
             s = 0.0
             for k in range(n):

@@ -125,41 +125,57 @@ class Reference:
         return self.thrust(M, h, 1.0), self.thrust(M, h, 2.0)
 
     # ------------------------------------------------------------------ equations
-    def derivatives(self, x, u: Controls) -> np.ndarray:
-        """d/dt of (V, α, q, θ, h) at state x under controls u."""
+    def signals(self, x, u: Controls) -> dict:
+        """Every quantity of the equations at state x, by name: what each net of the patch should carry.
+
+        The patch's nets name these quantities (``quantity: CL``), so that the
+        static check can read each amplifier against them.
+        """
         V, alpha, q, theta, h = x
         inv_a, p_ratio, arho = self.atmosphere(h)
         M = V * inv_a
-        Qs = 0.5 * ac.GAMMA * ac.P0 * p_ratio * M * M * ac.S
-        CL, cl_alpha, _, _ = self.lift(M, h, alpha, u.de)
+        mpp = M * M * p_ratio
+        Qs = 0.5 * ac.GAMMA * ac.P0 * mpp * ac.S
+        CL, cl_alpha, cla, a0 = self.lift(M, h, alpha, u.de)
         CD = self.drag(M, CL, u.de)
         L, D = Qs * CL, Qs * CD
         T = self.thrust(M, h, u.pla) if u.thrust is None else u.thrust
         fz = -L - D * alpha / ac.DEG
         fx = L * alpha / ac.DEG - D
-        th = theta / ac.DEG
+        th = math.radians(theta)          # a resolver turns true degrees
         A = V * alpha / ac.DEG**2
         Bv = -ac.G * math.sin(th) + (T + fx) / ac.MASS - A * q
         C = q + ac.DEG / V * (ac.G * math.cos(th) + fz / ac.MASS)
         Vdot = (A * C + Bv) / (1.0 + A * alpha / V)
         adot = C - alpha / V * Vdot
         cm = self.moment(M, h, cl_alpha, u.de)
-        qdot = (ac.DEG * K_PITCH * p_ratio * M * M * cm
+        qdot = (ac.DEG * K_PITCH * mpp * cm
                 + K_PITCH_DAMP * arho * (self.f(18, M) * q + self.f(19, M) * adot))
         hdot = V * (math.sin(th) - alpha / ac.DEG * math.cos(th))
-        return np.array([Vdot, adot, qdot, q, hdot])
+        return {
+            "V": V, "alpha": alpha, "q": q, "theta": theta, "h": h, "de": u.de, "pla": u.pla,
+            "M": M, "M^2": M * M, "M^3": M ** 3, "P/P0": p_ratio, "M^2 P/P0": mpp, "a rho/a0 rho0": arho,
+            "1/a": inv_a, "alpha0E": a0, "alpha - alpha0E": alpha - a0, "CLalphaE": cla,
+            "CL": CL, "CL(alpha)": cl_alpha, "CL^2": CL * CL, "CL de": CL * u.de, "de^2": u.de ** 2,
+            "CD": CD, "CM": cm, "T": T, "L": L, "D": D, "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS,
+            "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q, "qdot": qdot, "hdot": hdot,
+            "sin theta": math.sin(th), "cos theta": math.cos(th), "nz": -fz / (ac.MASS * ac.G),
+            "M^2 P/P0 CL": mpp * CL, "M^2 P/P0 CD": mpp * CD, "M^2 P/P0 CM": mpp * cm,
+            "Bz": ac.G * math.cos(th) - Vdot * alpha / ac.DEG + fz / ac.MASS,
+            "V alpha": V * alpha, "V alpha (alphadot - q)": V * alpha * (adot - q),
+            "g1": self.f(66, h), "g2": self.f(92, h), "g3": self.f(67, h), "g9": self.f(68, h),
+            "g10": self.f(69, h), "q_dyn": Qs / ac.S,
+        }
+
+    def derivatives(self, x, u: Controls) -> np.ndarray:
+        """d/dt of (V, α, q, θ, h) at state x under controls u."""
+        s = self.signals(x, u)
+        return np.array([s["Vdot"], s["alphadot"], s["qdot"], s["q"], s["hdot"]])
 
     def outputs(self, x, u: Controls) -> dict:
         """Derived quantities: Mach, CL, CD, CM, thrust, normal load factor."""
-        V, alpha, q, theta, h = x
-        M = self.mach(V, h)
-        _, p_ratio, _ = self.atmosphere(h)
-        CL, cl_alpha, _, _ = self.lift(M, h, alpha, u.de)
-        CD = self.drag(M, CL, u.de)
-        Qs = 0.5 * ac.GAMMA * ac.P0 * p_ratio * M * M * ac.S
-        fz = -Qs * CL - Qs * CD * alpha / ac.DEG
-        return {"M": M, "CL": CL, "CD": CD, "CM": self.moment(M, h, cl_alpha, u.de),
-                "T": self.thrust(M, h, u.pla), "nz": -fz / (ac.MASS * ac.G), "q_dyn": Qs / ac.S}
+        s = self.signals(x, u)
+        return {k: s[k] for k in ("M", "CL", "CD", "CM", "T", "nz", "q_dyn")}
 
     def simulate(self, x0, t_end, controls, t_eval=None, rtol=1e-10, atol=1e-9):
         """Integrate from x0 for t_end seconds; ``controls(t) -> Controls`` (or a Controls).
