@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_PATCH = ROOT / "examples" / "oscillator.yaml"
+DEFAULT_PATCH = ROOT / "examples" / "arrow_elevator_doublet.yaml"
 DEFAULT_T_END = 10.0
 
 
@@ -45,9 +45,12 @@ def cmd_run(args) -> int:
     from .machine import LoopError, load
     from .netlist import PatchError
     from .recording import free_name, may_write
+    from .scenario import is_scenario
 
     default_job = args.patch is None
     patch = Path(args.patch) if args.patch else DEFAULT_PATCH
+    if is_scenario(patch):
+        return _fly(args, patch, default_job)
     try:
         m = load(patch)
     except PatchError as e:
@@ -77,6 +80,47 @@ def cmd_run(args) -> int:
     if default_job:
         out = out or free_name(Path("out") / f"{patch.stem}.csv")
         plot = plot or free_name(Path("out") / f"{patch.stem}.png")
+    return _write(args, rec, out, plot, show, title, m)
+
+
+def _fly(args, path, default_job) -> int:
+    """Run a scenario: trim, modes, the flight, peaks, overloads, recording and strip chart."""
+    from .flight.modes import modes, modes_table
+    from .flight.reference import Reference
+    from .flight.trim import NoTrim
+    from .machine import LoopError
+    from .netlist import PatchError
+    from .recording import free_name, may_write
+    from .scenario import ScenarioError, fly, load_scenario
+
+    try:
+        sc = load_scenario(path)
+        if args.t_end_given:
+            sc.t_end = args.t_end
+        ref = Reference()
+        flight = fly(sc, ref, progress=True if args.progress else None)
+    except (ScenarioError, NoTrim, LoopError) as e:
+        return _fail(f"arrow-analog: {e}")
+    except PatchError as e:
+        return _fail(f"{sc.patch}: the patch has {len(e.problems)} problem(s):\n{e}")
+    m, rec, tr = flight.machine, flight.recording, flight.trim
+    print(f"{path}: {sc.name}")
+    print(tr.report())
+    print("  machine settings: " + ", ".join(f"{k} = {v:.4f} V" for k, v in flight.settings.items()))
+    print("modes of the engineering reference at this trim:")
+    print("  " + modes_table(modes(ref, tr)).replace("\n", "\n  "))
+    print(f"flight: {len(m.patch.blocks)} blocks, {rec.method} at dt = {sc.dt:g} s for {sc.t_end:g} s ({rec.status})")
+    _print_table(rec, list(rec.nets))
+    print(rec.overload_report())
+    out, plot = args.out, args.plot
+    if default_job:
+        out = out or free_name(Path("out") / f"{path.stem}.csv")
+        plot = plot or free_name(Path("out") / f"{path.stem}.png")
+    return _write(args, rec, out, plot, list(rec.nets), sc.name, m)
+
+
+def _write(args, rec, out, plot, nets, title, m) -> int:
+    from .recording import may_write
     if out:
         out = Path(out)
         if not may_write(out, args.force):
@@ -90,7 +134,7 @@ def cmd_run(args) -> int:
         if not may_write(plot, args.force):
             return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
         driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads}
-        strip_chart(rec, show[:8], plot, title=title, overloaded=driven)
+        strip_chart(rec, nets[:8], plot, title=title, overloaded=driven)
         print(f"strip chart: {plot}")
     return 0
 
@@ -119,7 +163,21 @@ def cmd_check(args) -> int:
         return 1
     print(f"{args.patch}: clean: {len(patch.blocks)} blocks on {len(patch.files)} sheet(s), "
           f"{len(prog.net_names)} nets, {prog.n_states} states, {len(prog.loops)} high-gain loop(s)")
-    return 0
+    if not args.static:
+        return 0
+    from .flight.arrow import check_report, static_check
+    from .flight.reference import Reference
+    from .flight.trim import NoTrim, trim
+    from .machine import Machine
+    ref = Reference()
+    try:
+        tr = trim(args.mach, args.alt, ref)
+    except NoTrim as e:
+        return _fail(str(e))
+    print(f"at the {tr.report()}")
+    readings = static_check(Machine(prog), tr.state, tr.controls, ref)
+    print(check_report(readings, args.tol))
+    return 1 if any(abs(r.error) > args.tol for r in readings) else 0
 
 
 def cmd_kinds(args) -> int:
@@ -169,7 +227,7 @@ def main(argv=None) -> int:
 
     r = sub.add_parser("run", help="run a patch: overload report, recording, strip chart")
     r.add_argument("patch", nargs="?", help=f"patch file or folder of sheets (default: {DEFAULT_PATCH.relative_to(ROOT)})")
-    r.add_argument("--t-end", type=float, default=DEFAULT_T_END, help="run length, s (default 10)")
+    r.add_argument("--t-end", type=float, default=None, help="run length, s (default 10; a scenario's own)")
     r.add_argument("--dt", type=float, default=1e-3, help="step, s (default 0.001)")
     r.add_argument("--method", default="rk4", help="rk4 (default), heun, midpoint or euler")
     r.add_argument("--every", type=int, default=1, help="record every n-th step")
@@ -185,6 +243,11 @@ def main(argv=None) -> int:
 
     c = sub.add_parser("check", help="validate a patch; list every problem")
     c.add_argument("patch")
+    c.add_argument("--static", action="store_true",
+                   help="also the static check: every amplifier in IC mode against the reference, at trim")
+    c.add_argument("--mach", type=float, default=0.9)
+    c.add_argument("--alt", type=float, default=30000.0, help="altitude, ft")
+    c.add_argument("--tol", type=float, default=0.1, help="volts (default 0.1)")
     c.set_defaults(func=cmd_check)
 
     k = sub.add_parser("kinds", help="the element kinds: equations, ports, parameters")
@@ -209,6 +272,10 @@ def main(argv=None) -> int:
     b.set_defaults(func=cmd_bench)
 
     args = p.parse_args(argv)
+    if args.cmd == "run":
+        args.t_end_given = args.t_end is not None
+        if args.t_end is None:
+            args.t_end = DEFAULT_T_END
     if args.cmd is None:
         p.print_help()
         return 2

@@ -9,7 +9,8 @@ import numpy as np
 def strip_chart(rec, nets, path, title: str = "", overloaded=()) -> Path:
     """One trace per net, stacked as on a pen recorder, written as a PNG.
 
-    Each trace's left axis is machine volts (the ±100 V machine unit dashed);
+    Each trace's left axis is machine volts, spanning the trace's travel (the
+    ±100 V machine unit dashed where in view);
     the right axis reads the same trace in engineering units (volts / scale).
     Nets driven by an amplifier that overloaded are drawn red.
     """
@@ -23,11 +24,13 @@ def strip_chart(rec, nets, path, title: str = "", overloaded=()) -> Path:
         quantity, unit, scale = rec.nets[net]
         v = rec.volts(net)
         ax.plot(rec.t, v, color="tab:red" if net in overloaded else "tab:blue", lw=1.2)
-        lim = max(10.0, float(np.max(np.abs(v))) * 1.15) if len(v) else 100.0
-        lim = min(lim, 115.0)
+        lo, hi = (float(np.min(v)), float(np.max(v))) if len(v) else (-100.0, 100.0)
+        pad = max(0.1 * (hi - lo), 0.25)          # the pen's travel, not the whole ±100 V
+        lo, hi = max(lo - pad, -115.0), min(hi + pad, 115.0)
         for y in (-100, 100):
-            ax.axhline(y, color="0.5", ls="--", lw=0.7)
-        ax.set_ylim(-lim, lim)
+            if lo <= y <= hi:
+                ax.axhline(y, color="0.5", ls="--", lw=0.7)
+        ax.set_ylim(lo, hi)
         ax.set_ylabel(f"{net}\n[V]", rotation=0, ha="right", va="center", fontsize=9)
         ax.grid(True, lw=0.3)
         sec = ax.secondary_yaxis("right", functions=(lambda x, s=scale: x / s, lambda y, s=scale: y * s))

@@ -73,3 +73,26 @@ def test_cards_lists_and_plots(tmp_path, capsys):
 def test_every_example_runs_from_the_command_line():
     for f in sorted((ROOT / "examples").glob("*.yaml")):
         assert main(["run", str(f), "--t-end", "1"]) == 0, f
+
+
+def test_static_check_command(capsys):
+    assert main(["check", str(ROOT / "patches/arrow"), "--static"]) == 0
+    assert "0 differ by more than 0.1 V" in capsys.readouterr().out
+
+
+def test_default_job_flies_the_arrow(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["run", "--t-end", "5"]) == 0
+    text = capsys.readouterr().out
+    assert "trim at M 0.9, 30,000 ft" in text and "short period" in text and "Overloads: none" in text
+    assert (tmp_path / "out" / "arrow_elevator_doublet.png").exists()
+    assert main(["run", "--t-end", "5"]) == 0                  # a second run never overwrites the first
+    assert (tmp_path / "out" / "arrow_elevator_doublet-1.csv").exists()
+
+
+def test_trim_and_modes_commands(capsys):
+    assert main(["modes", "--mach", "0.9", "--alt", "30000"]) == 0
+    text = capsys.readouterr().out
+    assert "short period" in text and "phugoid" in text
+    assert main(["trim", "--mach", "2.4", "--alt", "75000"]) == 1
+    assert "thrust" in capsys.readouterr().err

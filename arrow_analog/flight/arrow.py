@@ -79,3 +79,72 @@ def check_report(readings, tol: float = 0.1) -> str:
         rows.append(f"  {r.net:<14}{r.quantity:<28} expected {r.expected:>10.4f} V  reads {r.read:>10.4f} V"
                     f"  ({r.error:+.4f})")
     return "\n".join(rows)
+
+
+def control_history(trim_controls: Controls, inputs: dict):
+    """(u(t), breakpoints): the scenario's inputs, in engineering units, about the trim controls."""
+    from ..netlist import signal_points
+    tables = {}
+    breaks = set()
+    for name, sig in inputs.items():
+        pts = signal_points(sig)
+        if pts is None:          # a sine: smooth, no breakpoints
+            (_, s), = sig.items()
+            tables[name] = ("sine", s)
+        else:
+            tables[name] = ("table", np.array(pts))
+            breaks.update(p[0] for p in pts)
+
+    def value(name, t):
+        kind, data = tables[name]
+        if kind == "sine":
+            return (data.get("amplitude", 1.0) * np.sin(2 * np.pi * data.get("freq_hz", 1.0) * t
+                                                          + np.radians(data.get("phase_deg", 0.0)))
+                    + data.get("offset", 0.0))
+        ts, vs = data[:, 0], data[:, 1]
+        j = np.searchsorted(ts, t, side="right") - 1       # a repeated time is a jump: the later point holds
+        if j < 0:
+            return vs[0]
+        if j >= len(ts) - 1:
+            return vs[-1]
+        return vs[j] + (vs[j + 1] - vs[j]) * (t - ts[j]) / (ts[j + 1] - ts[j])
+
+    def u(t):
+        return Controls(de=trim_controls.de + (value("de", t) if "de" in tables else 0.0),
+                        pla=trim_controls.pla + (value("pla", t) if "pla" in tables else 0.0))
+    return u, sorted(b for b in breaks if b > 0)
+
+
+def reference_flight(ref: Reference, x0, trim_controls: Controls, inputs: dict, t):
+    """The reference flown through the same inputs, sampled at times t.
+
+    Integrated piecewise between the inputs' corners, so that no step in a
+    control is smeared by the adaptive solver; inside each piece the controls
+    are evaluated just inside it.
+    """
+    from scipy.integrate import solve_ivp
+    u, breaks = control_history(trim_controls, inputs)
+    edges = [0.0] + [b for b in breaks if b < t[-1]] + [float(t[-1])]
+    X = np.zeros((len(t), len(x0)))
+    x = np.asarray(x0, float)
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (t >= a - 1e-12) & (t <= b + 1e-12)
+        te = np.union1d(t[sel], [b])
+        sol = solve_ivp(lambda tt, y: ref.derivatives(y, u(min(max(tt, a + 1e-9), b - 1e-9))), (a, b), x,
+                        method="DOP853", rtol=1e-11, atol=1e-10, t_eval=te)
+        X[sel] = sol.y.T[np.isin(te, t[sel])]
+        x = sol.y[:, -1]
+    return X
+
+
+def agreement(flight, ref: Reference | None = None) -> dict:
+    """Each integrator's largest difference, in machine volts, between the patch's run and the reference."""
+    ref = ref or Reference()
+    rec = flight.recording
+    X = reference_flight(ref, flight.trim.state, flight.trim.controls, flight.scenario.inputs, rec.t)
+    out = {}
+    for j, name in enumerate(STATE):
+        _, net = INTEGRATORS[name]
+        if net in rec.nets:
+            out[name] = float(np.max(np.abs(rec.volts(net) - flight.machine.net(net).scale * X[:, j])))
+    return out

@@ -1,0 +1,144 @@
+"""Scenarios: a starting condition, pilot inputs and a run length, as data.
+
+A scenario file::
+
+    scenario: 1 degree elevator doublet at M 0.9, 30,000 ft
+    patch: ../patches/arrow          # relative to this file
+    trim: {mach: 0.9, alt: 30000}    # the start: steady level flight (the reference's trim)
+    inputs:                          # added to the trim, in the control's units
+      de: {doublet: {t: 1.0, width: 1.0, v: 1.0}}      # deg
+      pla: {step: {t: 5, v: 0.1}}                      # power lever
+    t_end: 30
+    dt: 0.001
+    record: [2a, 2q, 2th, -V/50, h/800, 10nz]          # nets (default: the states and n_z)
+
+Input shapes are those of the ``input`` element (step, ramp, pulse, doublet,
+sine, table, constant).  Files are read with ``yaml.safe_load``; nothing in
+them is executed.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from .netlist import PatchError, Problem, signal_problem
+
+_KEYS = {"scenario", "patch", "trim", "inputs", "t_end", "dt", "record", "every"}
+DEFAULT_RECORD = ["2a", "2q", "2th", "-V/50", "h/800", "10nz"]
+
+
+class ScenarioError(ValueError):
+    """A scenario file that cannot be flown; the message names the file and the key."""
+
+
+@dataclass
+class Scenario:
+    name: str
+    patch: Path
+    mach: float
+    alt: float
+    inputs: dict = field(default_factory=dict)
+    t_end: float = 30.0
+    dt: float = 1e-3
+    every: int = 1
+    record: list = field(default_factory=lambda: list(DEFAULT_RECORD))
+    file: str = "<scenario>"
+
+
+def is_scenario(path) -> bool:
+    """Whether a YAML file is a scenario (it has a top-level ``scenario`` key)."""
+    p = Path(path)
+    if not p.is_file():
+        return False
+    try:
+        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except (yaml.YAMLError, OSError, UnicodeDecodeError):
+        return False
+    return isinstance(doc, dict) and "scenario" in doc
+
+
+def load_scenario(path) -> Scenario:
+    path = Path(path)
+    where = str(path)
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as e:
+        raise ScenarioError(f"{where}: cannot read: {e}") from None
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        line = f":{mark.line + 1}" if mark else ""
+        raise ScenarioError(f"{where}{line}: YAML: {getattr(e, 'problem', e)}") from None
+    if not isinstance(doc, dict):
+        raise ScenarioError(f"{where}: a scenario is a mapping (scenario, patch, trim, inputs, t_end)")
+    extra = set(doc) - _KEYS
+    if extra:
+        raise ScenarioError(f"{where}: unknown key {sorted(extra)[0]!r} (keys: {', '.join(sorted(_KEYS))})")
+    trim = doc.get("trim") or {}
+    if not isinstance(trim, dict) or set(trim) - {"mach", "alt"} or not all(
+            isinstance(trim.get(k), (int, float)) for k in ("mach", "alt")):
+        raise ScenarioError(f"{where}: trim: give {{mach: M, alt: FT}}")
+    inputs = doc.get("inputs") or {}
+    from .flight.arrow import CONTROLS
+    if not isinstance(inputs, dict):
+        raise ScenarioError(f"{where}: inputs: a mapping of control: signal")
+    for name, sig in inputs.items():
+        if name not in CONTROLS:
+            raise ScenarioError(f"{where}: inputs: unknown control {name!r} (controls: {', '.join(CONTROLS)})")
+        problem = signal_problem(sig)
+        if problem:
+            raise ScenarioError(f"{where}: inputs: {name}: {problem}")
+    patch = Path(doc.get("patch", "../patches/arrow"))
+    if not patch.is_absolute():
+        patch = (path.parent / patch).resolve()
+    record = doc.get("record", DEFAULT_RECORD)
+    if not isinstance(record, list) or not all(isinstance(n, str) for n in record):
+        raise ScenarioError(f"{where}: record: a list of net names")
+    for key in ("t_end", "dt"):
+        if key in doc and (not isinstance(doc[key], (int, float)) or doc[key] <= 0):
+            raise ScenarioError(f"{where}: {key}: a positive number of seconds")
+    return Scenario(name=str(doc.get("scenario", path.stem)), patch=patch, mach=float(trim["mach"]),
+                    alt=float(trim["alt"]), inputs=dict(inputs), t_end=float(doc.get("t_end", 30.0)),
+                    dt=float(doc.get("dt", 1e-3)), every=int(doc.get("every", 1)), record=record, file=where)
+
+
+@dataclass
+class Flight:
+    """A flown scenario: the machine, its recording, the trim it started from."""
+
+    scenario: Scenario
+    machine: object
+    recording: object
+    trim: object
+    settings: dict
+
+
+def build_machine(patch, inputs: dict):
+    """The patch compiled with the scenario's input signals on its control inputs."""
+    from .flight.arrow import CONTROLS
+    from .machine import Machine
+    from .netlist import load_patch
+    from .program import compile_patch
+    p = load_patch(patch)
+    for name, sig in inputs.items():
+        block, net = CONTROLS[name]
+        b = p.blocks.get(block)
+        if b is None:
+            raise PatchError([Problem(str(patch), None, block, f"the scenario's control {name} needs input block {block}")])
+        b.options["signal"] = sig
+        b.options["units"] = "eng"
+    return Machine(compile_patch(p))
+
+
+def fly(sc: Scenario, ref=None, progress=None) -> Flight:
+    """Trim the reference at the scenario's condition, set the patch there, and run it."""
+    from .flight.arrow import settings
+    from .flight.reference import Reference
+    from .flight.trim import trim
+    ref = ref or Reference()
+    tr = trim(sc.mach, sc.alt, ref)
+    m = build_machine(sc.patch, sc.inputs)
+    st = settings(m, tr.state, tr.controls)
+    rec = m.run(sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, set=st, progress=progress)
+    return Flight(sc, m, rec, tr, st)

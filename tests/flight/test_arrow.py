@@ -1,0 +1,78 @@
+"""The Arrow patch against the engineering reference: static check, dynamic agreement, trim hold."""
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from arrow_analog.flight.arrow import PATCH, agreement, load_arrow, settings, static_check
+from arrow_analog.flight.reference import Controls, Reference
+from arrow_analog.flight.trim import trim
+from arrow_analog.scenario import Scenario, fly, load_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def ref():
+    return Reference()
+
+
+@pytest.fixture(scope="module")
+def arrow():
+    return load_arrow()
+
+
+def test_static_check_at_trim_and_off_trim(ref, arrow):
+    tr = trim(0.9, 30000, ref)
+    for x, u in [(tr.state, tr.controls),
+                 (tr.state + np.array([40.0, 1.5, 2.0, -3.0, 2000.0]), Controls(tr.de - 2.0, 1.4))]:
+        readings = static_check(arrow, x, u, ref)
+        assert len(readings) > 40
+        worst = max(abs(r.error) for r in readings)
+        assert worst < 0.01, [(r.net, r.error) for r in readings[:3]]
+
+
+def test_static_check_names_a_mispatched_sheet(ref, tmp_path):
+    bad = tmp_path / "arrow"
+    shutil.copytree(PATCH, bad)
+    sheet = bad / "3.04-pitch.yaml"
+    text = sheet.read_text()
+    assert "c15: {R: 0.4}" in text
+    sheet.write_text(text.replace("c15: {R: 0.4}", "c15: {R: 0.5}"))      # card 15 on the wrong resistor
+    tr = trim(0.9, 30000, ref)
+    x = tr.state + np.array([0, 2.0, 0, 0, 0])                            # off trim: CL(alpha) matters
+    readings = static_check(load_arrow(bad), x, tr.controls, ref)
+    flagged = {r.net for r in readings if abs(r.error) > 0.1}
+    assert "505CM" in flagged and "-0.2qdot" in flagged
+    assert not flagged & {"-20CL", "20CLa", "-200CD", "2Vdot"}            # the lift and drag sheets are fine
+
+
+@pytest.mark.parametrize("case", ["elevator doublet"])
+def test_every_integrator_agrees_with_the_reference_within_0_05_V(ref, case):
+    sc = load_scenario(ROOT / "examples" / "arrow_elevator_doublet.yaml")
+    sc.t_end = 20.0
+    flight = fly(sc, ref)
+    assert not flight.recording.overloads
+    errors = agreement(flight, ref)
+    assert set(errors) == {"V", "alpha", "q", "theta", "h"}
+    assert max(errors.values()) < 0.05, errors
+    # and the doublet really moved the aircraft (the comparison is not of two flat lines)
+    assert np.ptp(flight.recording.volts("2q")) > 10.0
+
+
+def test_sixty_seconds_from_trim_holds_altitude_and_speed(ref):
+    sc = Scenario(name="hold", patch=PATCH, mach=0.9, alt=30000, t_end=60.0,
+                  record=["-V/50", "h/800"], every=10)
+    flight = fly(sc, ref)
+    h = flight.recording.eng("h/800")
+    V = flight.recording.eng("-V/50")
+    assert np.max(np.abs(h - 30000)) < 50.0
+    assert np.max(np.abs(V - flight.trim.V)) < 5.0
+
+
+def test_settings_put_the_integrators_on_the_state(ref, arrow):
+    tr = trim(1.5, 40000, ref)
+    st = settings(arrow, tr.state, tr.controls)
+    assert st["I_A.ic"] == pytest.approx(2 * tr.alpha) and st["I_V.ic"] == pytest.approx(-tr.V / 50)
+    assert st["PLA.offset"] == pytest.approx(50 * tr.pla)
