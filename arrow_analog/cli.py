@@ -215,6 +215,28 @@ def cmd_trim(args) -> int:
     return 0
 
 
+def cmd_envelope(args) -> int:
+    from .flight.envelope import draw_envelope, envelope_table, level_envelope
+    from .recording import free_name, may_write
+    rows = level_envelope(progress=True)
+    print("level-flight envelope of the engineering reference (cards cg29):")
+    print(envelope_table(rows))
+    plot = Path(args.plot) if args.plot else free_name(Path("out") / "envelope.png")
+    if not may_write(plot, args.force):
+        return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
+    plot.parent.mkdir(parents=True, exist_ok=True)
+    draw_envelope(rows, plot)
+    print(f"envelope chart: {plot}")
+    return 0
+
+
+def cmd_scaling(args) -> int:
+    from .flight.arrow import scaling_survey, scaling_report
+    survey = scaling_survey(progress=True)
+    print(scaling_report(survey, low=args.low))
+    return 1 if any(s.overloaded for s in survey) else 0
+
+
 def cmd_bench(args) -> int:
     from .bench import main as bench_main
     return bench_main(args)
@@ -265,6 +287,15 @@ def main(argv=None) -> int:
         tp.add_argument("--mach", type=float, default=0.9)
         tp.add_argument("--alt", type=float, default=30000.0, help="altitude, ft")
         tp.set_defaults(func=cmd_trim)
+
+    e = sub.add_parser("envelope", help="the level-flight envelope the cards allow: table and chart")
+    e.add_argument("--plot", help="the chart's PNG (default: out/envelope.png, never overwritten)")
+    e.add_argument("--force", action="store_true")
+    e.set_defaults(func=cmd_envelope)
+
+    sc = sub.add_parser("scaling", help="each amplifier's peak |V| over the envelope runs; flags low and overloaded")
+    sc.add_argument("--low", type=float, default=5.0, help="flag amplifiers whose peak stays under this, V")
+    sc.set_defaults(func=cmd_scaling)
 
     b = sub.add_parser("bench", help="steps per second of the kernel and the oracle; start-up time")
     b.add_argument("--seconds", type=float, default=60.0, help="simulated seconds for the kernel timing")

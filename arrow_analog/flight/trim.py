@@ -48,8 +48,11 @@ class Trim:
                 f"thrust = {self.thrust:,.0f} lb, CL = {self.CL:.4f}")
 
 
-def trim(mach: float, h: float, ref: Reference | None = None) -> Trim:
-    """Trim the reference aircraft for level flight at ``mach`` and ``h`` ft."""
+def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Trim:
+    """Trim the reference aircraft for level flight at ``mach`` and ``h`` ft.
+
+    ``guess`` is (α, δe, thrust in 1000 lb, θ) to start from (a neighbouring trim).
+    """
     from scipy.optimize import fsolve
 
     ref = ref or Reference()
@@ -61,7 +64,7 @@ def trim(mach: float, h: float, ref: Reference | None = None) -> Trim:
         d = ref.derivatives([V, alpha, 0.0, theta, h], Controls(de, thrust=thrust * 1000.0))
         return [d[0] / 10.0, d[1], d[2], d[4] / 10.0]
 
-    z, _info, ier, msg = fsolve(residual, [3.0, 0.0, 5.0, 3.0], full_output=True, xtol=1e-13)
+    z, _info, ier, msg = fsolve(residual, guess or [3.0, 0.0, 5.0, 3.0], full_output=True, xtol=1e-13)
     alpha, de, thrust, theta = (float(v) for v in z)
     where = f"no level-flight trim at M {mach:g}, {h:,.0f} ft"
     if ier != 1 or np.max(np.abs(residual(z))) > 1e-8:
@@ -70,7 +73,7 @@ def trim(mach: float, h: float, ref: Reference | None = None) -> Trim:
         raise NoTrim(f"{where}: it needs α = {alpha:.1f}°, beyond the cards' {ALPHA_MAX:g}°")
     thrust *= 1000.0
     T_mil, T_ab = ref.thrust_limits(mach, h)
-    if thrust > T_ab:
+    if thrust > max(T_mil, T_ab):
         raise NoTrim(f"{where}: level flight needs {thrust:,.0f} lb of thrust; military gives "
                      f"{T_mil:,.0f} lb, full afterburner {T_ab:,.0f} lb")
     if thrust < 0:

@@ -76,3 +76,22 @@ def test_settings_put_the_integrators_on_the_state(ref, arrow):
     st = settings(arrow, tr.state, tr.controls)
     assert st["I_A.ic"] == pytest.approx(2 * tr.alpha) and st["I_V.ic"] == pytest.approx(-tr.V / 50)
     assert st["PLA.offset"] == pytest.approx(50 * tr.pla)
+
+
+@pytest.mark.parametrize("mach,alt", [(0.3, 5000.0), (0.9, 30000.0), (1.5, 40000.0)])
+def test_envelope_runs_without_overload(ref, mach, alt):
+    sc = Scenario(name="envelope", patch=PATCH, mach=mach, alt=alt, t_end=30.0, every=10, record=["2q", "2a"],
+                  inputs={"de": {"doublet": {"t": 1.0, "width": 1.0, "v": 1.0}}})
+    flight = fly(sc, ref)
+    assert flight.recording.overloads == []
+    assert np.ptp(flight.recording.volts("2q")) > 2.0
+
+
+def test_level_envelope_edges_are_where_thrust_runs_out(ref):
+    from arrow_analog.flight.envelope import level_envelope
+    (row,) = level_envelope(ref, altitudes=[30000])
+    lo, hi = row.military
+    assert lo < 0.9 < hi
+    need = trim(hi, 30000, ref).thrust
+    assert need == pytest.approx(ref.thrust_limits(hi, 30000)[0], rel=0.02)   # the top speed uses all of military
+    assert row.afterburner[1] > hi                                           # afterburner goes faster
