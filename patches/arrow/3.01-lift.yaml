@@ -36,9 +36,9 @@ nets:
   20CZ:       {quantity: CL + CD alpha/57.3, unit: "1", scale: 20}
   80MPPCZ:    {quantity: M^2 P/P0 (CL + CD alpha/57.3), unit: "1", scale: 80}
   -80MPPCZ:   {quantity: M^2 P/P0 (CL + CD alpha/57.3), unit: "1", scale: -80}
-  -Vda/25:    {quantity: Vdot alpha, unit: deg ft/s^2, scale: -0.04}
+  -Vda/5:     {quantity: Vdot alpha, unit: deg ft/s^2, scale: -0.2}
   -0.5Bz:     {quantity: Bz, unit: ft/s^2, scale: -0.5}
-  Vz:         {quantity: V (alphadot - q) / 2500, unit: V, scale: 1}
+  Vz:         {quantity: V (alphadot - q) / 250, unit: V, scale: 1}
   10nz:       {quantity: nz, unit: g, scale: 10}
 blocks:
   - {name: DE, kind: input, signal: {constant: 0}, out: 2de, source: "elevator, 2 V per degree (cards 4, 16)"}
@@ -66,14 +66,14 @@ blocks:
   - {name: C5, kind: card, card: 5, servo: MACH, exc: -2deg3, out: c5, source: "card 5: CLdeltaE f3"}
   - {name: A_CL, kind: summer, in: {20CLa: 1, c4: {R: 4.0}, c5: {R: 4.0}}, out: -20CL, source: "cards 2-5: -20 CL"}
   # Fz/m = -(0.7 P0 S/m) M^2P/P0 (CL + CD alpha/57.3)
-  - {name: A_CZ, kind: summer, in: {-20CL: 1, -4CDa: 0.0872600349}, out: 20CZ, source: "reconstructed: CL + CD alpha/57.3 (lift and drag into body axes)"}
+  - {name: A_CZ, kind: summer, in: {-20CL: 1, -40CDa: 0.00872600349}, out: 20CZ, source: "reconstructed: CL + CD alpha/57.3 (lift and drag into body axes)"}
   - {name: M_LZ, kind: multiplier, servo: MPP, y: 20CZ, k: 10, out: 80MPPCZ, source: "sheet 3.10: M^2 P/P0 servo pot"}
   - {name: A_LZ, kind: summer, in: {80MPPCZ: 1}, out: -80MPPCZ, source: "reconstructed: inverter"}
-  - {name: M_VDA, kind: multiplier, x: 2Vdot, y: -2a, out: -Vda/25, source: "V' alpha (sheet 1)"}
-  - {name: A_BZ, kind: summer, in: {100cos: 0.161, -Vda/25: 0.2181500873, -80MPPCZ: 6.631834795},
+  - {name: M_VDA, kind: multiplier, x: 2Vdot, y: -2a, k: 5, out: -Vda/5, source: "V' alpha (sheet 1)"}
+  - {name: A_BZ, kind: summer, in: {100cos: 0.161, -Vda/5: 0.04363001745, -80MPPCZ: 6.631834795},
      out: -0.5Bz, source: "g cos theta - V' alpha/57.3 + Fz/m; 6.6318 = (0.7 P0 S/m) / 80 x 0.5"}
   # 57.3 Bz / V by division
-  - {name: M_VZ, kind: multiplier, x: V/50, y: 2adz, out: Vz, source: "reconstructed: division loop feedback"}
-  - {name: HG_AD, kind: highgain, in: {-0.5Bz: 0.0458400000, Vz: 1}, out: 2adz,
-     source: "reconstructed: 2 x 57.3 Bz / V = 2500 k Bz/V, k = 0.04584"}
+  - {name: M_VZ, kind: multiplier, x: V/50, y: 2adz, k: 10, out: Vz, source: "reconstructed: division loop feedback"}
+  - {name: HG_AD, kind: highgain, in: {-0.5Bz: 0.4584000000, Vz: 1}, out: 2adz,
+     source: "reconstructed: 2 x 57.3 Bz / V = 250 k Bz/V, k = 0.4584"}
   - {name: A_NZ, kind: summer, in: {-80MPPCZ: 4.119152047}, out: 10nz, source: "normal load factor -Fz/(m g), 10 V per g"}

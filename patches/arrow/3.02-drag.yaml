@@ -18,12 +18,12 @@ nets:
   c9:       {quantity: card 9 wiper, unit: V, scale: 1}
   c10:      {quantity: card 10 wiper, unit: V, scale: 1}
   -200CD:   {quantity: CD, unit: "1", scale: -200}
-  -4CDa:    {quantity: CD alpha, unit: deg, scale: -4}
-  0.4CLa:   {quantity: CL alpha, unit: deg, scale: 0.4}
+  -40CDa:   {quantity: CD alpha, unit: deg, scale: -40}
+  4CLa:     {quantity: CL alpha, unit: deg, scale: 4}
   -200CX:   {quantity: CL alpha/57.3 - CD, unit: "1", scale: -200}
-  -80MPPCX: {quantity: M^2 P/P0 (CL alpha/57.3 - CD), unit: "1", scale: -80}
+  -400MPPCX: {quantity: M^2 P/P0 (CL alpha/57.3 - CD), unit: "1", scale: -400}
   -Va/250:  {quantity: V alpha, unit: ft/s deg, scale: -0.004}
-  -VaAdz:   {quantity: V alpha (alphadot - q), unit: ft/s deg^2/s, scale: -0.00008}
+  -VaAdz:   {quantity: V alpha (alphadot - q), unit: ft/s deg^2/s, scale: -0.0008}
   2Vdot:    {quantity: Vdot, unit: ft/s^2, scale: 2}
 blocks:
   - {name: A_50CL, kind: summer, in: {-20CL: 2.5}, out: 50CL, source: "card 8's input 50 CL"}
@@ -37,12 +37,12 @@ blocks:
   - {name: C10, kind: card, card: 10, servo: MACH, exc: 4de2/50, out: c10, source: "card 10: H"}
   - {name: A_CD, kind: summer, in: {c6: {R: 10.0}, c7: {R: 0.5}, c8: {R: 5.0}, c9: {R: 2.0}, c10: {R: 4.0}},
      out: -200CD, source: "cards 6-10 into 200 CD (load resistors of the card table)"}
-  - {name: M_CDA, kind: multiplier, x: -200CD, y: 2a, out: -4CDa, source: "reconstructed: D alpha for Fz (lift sheet)"}
-  - {name: M_CLA, kind: multiplier, x: -20CL, y: -2a, out: 0.4CLa, source: "reconstructed: L alpha for Fx"}
-  - {name: A_CX, kind: summer, in: {0.4CLa: 8.726003490, -200CD: 1}, out: -200CX, source: "CL alpha/57.3 - CD"}
-  - {name: M_X, kind: multiplier, servo: MPP, y: -200CX, out: -80MPPCX, source: "sheet 3.10: M^2 P/P0 servo pot"}
+  - {name: M_CDA, kind: multiplier, x: -200CD, y: 2a, k: 10, out: -40CDa, source: "reconstructed: D alpha for Fz (lift sheet)"}
+  - {name: M_CLA, kind: multiplier, x: -20CL, y: -2a, k: 10, out: 4CLa, source: "reconstructed: L alpha for Fx"}
+  - {name: A_CX, kind: summer, in: {4CLa: 0.8726003490, -200CD: 1}, out: -200CX, source: "CL alpha/57.3 - CD"}
+  - {name: M_X, kind: multiplier, servo: MPP, y: -200CX, k: 5, out: -400MPPCX, source: "sheet 3.10: M^2 P/P0 servo pot"}
   - {name: M_VA, kind: multiplier, x: -V/50, y: 2a, k: 10, out: -Va/250, source: "V alpha"}
-  - {name: M_VAAD, kind: multiplier, x: -Va/250, y: 2adz, out: -VaAdz, source: "V alpha (alpha' - q)"}
-  - {name: A_VD, kind: summer, in: {-VaAdz: 7.614313691, 100sin: 0.644, -80MPPCX: 26.52733918, -T/1000: 1.169590643},
-     out: 2Vdot, source: "sheet 1: V'; gains 2x12500/57.3^2, 2g/100, 2(0.7 P0 S/m)/80, 2000/m"}
+  - {name: M_VAAD, kind: multiplier, x: -Va/250, y: 2adz, k: 10, out: -VaAdz, source: "V alpha (alpha' - q)"}
+  - {name: A_VD, kind: summer, in: {-VaAdz: 0.7614313691, 100sin: 0.644, -400MPPCX: 5.305467836, -T/1000: 1.169590643},
+     out: 2Vdot, source: "sheet 1: V'; gains 2x1250/57.3^2, 2g/100, 2(0.7 P0 S/m)/400, 2000/m"}
   - {name: I_V, kind: integrator, in: {2Vdot: 0.01}, out: -V/50, ic: -17.91, source: "V = integral of V' (the report's -V/50 trunk)"}

@@ -26,7 +26,7 @@ nets:
   c17:     {quantity: card 17 wiper, unit: V, scale: 1}
   c60:     {quantity: card 60 wiper, unit: V, scale: 1}
   505CM:   {quantity: CM, unit: "1", scale: 505}
-  202MPPCM: {quantity: M^2 P/P0 CM, unit: "1", scale: 202}
+  1010MPPCM: {quantity: M^2 P/P0 CM, unit: "1", scale: 1010}
   c87:     {quantity: a rho/a0 rho0 q, unit: deg/s, scale: 2}
   -2qr:    {quantity: a rho/a0 rho0 q, unit: deg/s, scale: -2}
   c89:     {quantity: a rho/a0 rho0 alphadot, unit: deg/s, scale: -2}
@@ -52,14 +52,14 @@ blocks:
   - {name: C60, kind: card, card: 60, servo: MACH, exc: -4de2/50, out: c60, source: "card 60: CMde^2 (scale 6300 per the errata)"}
   - {name: A_CM, kind: summer, in: {c13: {R: 4.0}, c14: {R: 5.0}, c15: {R: 0.4}, c16: {R: 0.4992475248}, c17: {R: 1.996990099}, c60: {R: 0.9980198020}},
      out: 505CM, source: "cards 13-17, 60 into 505 CM. Load resistors as the card table prints them for 13-15; for 16, 17 and 60 the printed 0.5, 2.0 and (erratum) 1.0 are those values rounded: 2 x 2.2/0.49925, 2 x 8.8/1.99699 and 0.08 x 6300/0.99802 give exactly 505/57.3, 505/57.3 and 505 (the rounded ones are 0.15 % off)"}
-  - {name: M_CM, kind: multiplier, servo: MPP, y: 505CM, out: 202MPPCM, source: "sheet 3.10: M^2 P/P0 servo pot"}
+  - {name: M_CM, kind: multiplier, servo: MPP, y: 505CM, k: 5, out: 1010MPPCM, source: "sheet 3.10: M^2 P/P0 servo pot"}
   - {name: C87, kind: card, card: 87, servo: ALT, exc: 2q, out: c87, source: "card 87: a rho/a0 rho0, input q"}
   - {name: A_QR, kind: summer, in: {c87: {R: 1.0}}, out: -2qr, source: "card 18's input -a rho q/a0 rho0"}
   - {name: C89, kind: card, card: 89, servo: ALT, exc: -2adot, out: c89, source: "card 89: a rho/a0 rho0, input alpha'"}
   - {name: A_ADR, kind: summer, in: {c89: {R: 1.0}}, out: 2adr, source: "card 19's input a rho alpha'/a0 rho0"}
   - {name: C18, kind: card, card: 18, servo: MACH, exc: -2qr, out: c18, source: "card 18: M CMq"}
   - {name: C19, kind: card, card: 19, servo: MACH, exc: 2adr, out: c19, source: "card 19: M CMalphadot"}
-  - {name: A_QD, kind: summer, in: {c18: {R: 1.0}, c19: {R: 2.0}, 202MPPCM: 7.986825743},
-     out: -0.2qdot, source: "q'; 7.9868 = 0.2 x 57.3 x 140.78 / 202"}
+  - {name: A_QD, kind: summer, in: {c18: {R: 1.0}, c19: {R: 2.0}, 1010MPPCM: 1.597365149},
+     out: -0.2qdot, source: "q'; 1.5974 = 0.2 x 57.3 x 140.78 / 1010"}
   - {name: I_Q, kind: integrator, in: {-0.2qdot: 10}, out: 2q, ic: 0, source: "q = integral of q'"}
   - {name: A_MQ, kind: summer, in: {2q: 1}, out: -2q, source: "reconstructed: inverter"}

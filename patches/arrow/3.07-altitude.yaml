@@ -4,12 +4,12 @@ notes: |
   h' = V (sin theta - (alpha/57.3) cos theta)   (sheet 3.7 with beta = phi = 0;
   the sheet writes -U{alpha cos theta cos phi + beta cos theta sin phi - sin theta}).
 nets:
-  -Vsin/50:  {quantity: V sin theta, unit: ft/s, scale: -0.02}
+  -Vsin/10:  {quantity: V sin theta, unit: ft/s, scale: -0.1}
   -Vacos/250: {quantity: V alpha cos theta, unit: ft/s deg, scale: -0.004}
   Vacos/250: {quantity: V alpha cos theta, unit: ft/s deg, scale: 0.004}
 blocks:
-  - {name: M_VS, kind: multiplier, x: -V/50, y: 100sin, out: -Vsin/50, source: "V sin theta"}
+  - {name: M_VS, kind: multiplier, x: -V/50, y: 100sin, k: 5, out: -Vsin/10, source: "V sin theta"}
   - {name: M_VAC, kind: multiplier, x: -Va/250, y: 100cos, out: -Vacos/250, source: "V alpha cos theta"}
   - {name: A_VAC, kind: summer, in: {-Vacos/250: 1}, out: Vacos/250, source: "reconstructed: inverter"}
-  - {name: I_H, kind: integrator, in: {-Vsin/50: 0.0625, Vacos/250: 0.005453752}, out: h/800, ic: 37.5,
-     source: "h = integral of h'; 0.0625 = 50/800, 0.0054538 = 250/(800 x 57.3)"}
+  - {name: I_H, kind: integrator, in: {-Vsin/10: 0.0125, Vacos/250: 0.005453752}, out: h/800, ic: 37.5,
+     source: "h = integral of h'; 0.0125 = 10/800, 0.0054538 = 250/(800 x 57.3)"}

@@ -24,7 +24,7 @@ nets:
   -TM/1000: {quantity: military thrust per engine, unit: lb, scale: -0.001}
   TAB/10000: {quantity: afterburner thrust per engine, unit: lb, scale: 0.0001}
   mta:      {quantity: a T_M, unit: lb, scale: 0.0005}
-  mtb:      {quantity: b T_AB, unit: lb, scale: 0.00005}
+  mtb:      {quantity: b T_AB, unit: lb, scale: 0.0005}
   mtc:      {quantity: b T_M, unit: lb, scale: -0.0005}
   -T/1000:  {quantity: T, unit: lb, scale: -0.001}
 blocks:
@@ -43,6 +43,6 @@ blocks:
   - {name: A_TAB, kind: summer, in: {c79: {R: 10.0}, c80: {R: 2.0}, c81: {R: 1.0}, c82: {R: 1.0}}, out: TAB/10000,
      source: "cards 79-82 into T_AB/10,000"}
   - {name: M_TA, kind: multiplier, x: 50a, y: TM/1000, out: mta, source: "a T_M"}
-  - {name: M_TB, kind: multiplier, x: 50b, y: TAB/10000, out: mtb, source: "b T_AB"}
+  - {name: M_TB, kind: multiplier, x: 50b, y: TAB/10000, k: 10, out: mtb, source: "b T_AB"}
   - {name: M_TC, kind: multiplier, x: 50b, y: -TM/1000, out: mtc, source: "-b T_M"}
-  - {name: A_T, kind: summer, in: {mta: 4, mtb: 40, mtc: 4}, out: -T/1000, source: "two engines: -T/1,000"}
+  - {name: A_T, kind: summer, in: {mta: 4, mtb: 4, mtc: 4}, out: -T/1000, source: "two engines: -T/1,000"}
