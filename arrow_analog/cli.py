@@ -85,7 +85,6 @@ def cmd_run(args) -> int:
 
 def _fly(args, path, default_job) -> int:
     """Run a scenario: trim, modes, the flight, peaks, overloads, recording and strip chart."""
-    from .flight.modes import modes, modes_table
     from .flight.reference import Reference
     from .flight.trim import NoTrim
     from .machine import LoopError
@@ -107,8 +106,7 @@ def _fly(args, path, default_job) -> int:
     print(f"{path}: {sc.name}")
     print(tr.report())
     print("  machine settings: " + ", ".join(f"{k} = {v:.4f} V" for k, v in flight.settings.items()))
-    print("modes of the engineering reference at this trim:")
-    print("  " + modes_table(modes(ref, tr)).replace("\n", "\n  "))
+    _print_modes(ref, tr, m)
     print(f"flight: {len(m.patch.blocks)} blocks, {rec.method} at dt = {sc.dt:g} s for {sc.t_end:g} s ({rec.status})")
     _print_table(rec, list(rec.nets))
     print(rec.overload_report())
@@ -200,7 +198,6 @@ def cmd_cards(args) -> int:
 
 
 def cmd_trim(args) -> int:
-    from .flight.modes import modes, modes_table
     from .flight.reference import Reference
     from .flight.trim import NoTrim, trim
     ref = Reference()
@@ -208,11 +205,25 @@ def cmd_trim(args) -> int:
         tr = trim(args.mach, args.alt, ref)
     except NoTrim as e:
         return _fail(str(e))
-    print("engineering-units reference (the Arrow patch's yardstick):")
     print(tr.report())
-    if args.cmd == "modes":
-        print(modes_table(modes(ref, tr)))
+    if args.cmd == "trim":
+        from .flight.arrow import load_arrow, settings
+        st = settings(load_arrow(), tr.state, tr.controls)
+        print("machine settings (IC and input offsets, volts):")
+        for k, v in st.items():
+            print(f"  {k:<12} {v:>10.4f}")
+        return 0
+    _print_modes(ref, tr)
     return 0
+
+
+def _print_modes(ref, tr, machine=None):
+    from .flight.arrow import load_arrow, patch_modes
+    from .flight.modes import modes, modes_table
+    print("modes of the patch, linearized about the trim:")
+    print("  " + modes_table(patch_modes(machine or load_arrow(), tr)).replace("\n", "\n  "))
+    print("modes of the engineering reference, for comparison:")
+    print("  " + modes_table(modes(ref, tr)).replace("\n", "\n  "))
 
 
 def cmd_envelope(args) -> int:

@@ -199,3 +199,18 @@ def scaling_report(survey, low: float = 5.0) -> str:
         rows.append(f"  {p.block:<12}{p.kind:<12}{p.sheet:<7}{p.peak:>9.3f}  {flag}")
     rows.append(f"flagged: {', '.join(p.block for p in flagged) or 'none'}")
     return "\n".join(rows)
+
+
+def patch_modes(machine, tr, ref: Reference | None = None):
+    """The modes of the patch itself, linearized about the trim (see :func:`.modes.patch_jacobian`)."""
+    from .modes import modes_of, patch_jacobian
+    st = settings(machine, tr.state, tr.controls)
+    x = machine.program.initial_state(_params(machine, st))
+    return modes_of(patch_jacobian(machine, x, st))
+
+
+def _params(machine, st):
+    par = machine.par.copy()
+    for k, v in st.items():
+        machine.set(k, v, par)
+    return par

@@ -55,9 +55,35 @@ def jacobian(ref: Reference, tr: Trim) -> np.ndarray:
     return J
 
 
+def patch_jacobian(machine, x_volts, settings: dict, step: float = 1e-3) -> np.ndarray:
+    """The patch's own Jacobian, in machine volts, by central differences on its integrators.
+
+    The patch is settled in OP mode at each perturbed state and its integrators'
+    input rates read: the machine linearized as it stands, independent of the
+    reference.  Its eigenvalues are the modes (scaling does not change them).
+    """
+    x0 = np.asarray(x_volts, float)
+    n = len(x0)
+    J = np.zeros((n, n))
+    for j in range(n):
+        cols = []
+        for sgn in (1.0, -1.0):
+            x = x0.copy()
+            x[j] += sgn * step
+            machine.settle("OP", x=x, set=settings)
+            cols.append(machine.last_derivatives.copy())
+        J[:, j] = (cols[0] - cols[1]) / (2 * step)
+    return J
+
+
 def modes(ref: Reference, tr: Trim) -> list[Mode]:
-    """The longitudinal modes at a trim, fastest first."""
-    lam = np.linalg.eigvals(jacobian(ref, tr))
+    """The longitudinal modes of the reference at a trim, fastest first."""
+    return modes_of(jacobian(ref, tr))
+
+
+def modes_of(J) -> list[Mode]:
+    """The modes named from a Jacobian's eigenvalues."""
+    lam = np.linalg.eigvals(J)
     pairs = sorted([l for l in lam if l.imag > 1e-9], key=abs, reverse=True)
     reals = sorted([l.real for l in lam if abs(l.imag) <= 1e-9], key=abs, reverse=True)
     out = []

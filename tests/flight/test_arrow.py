@@ -95,3 +95,14 @@ def test_level_envelope_edges_are_where_thrust_runs_out(ref):
     need = trim(hi, 30000, ref).thrust
     assert need == pytest.approx(ref.thrust_limits(hi, 30000)[0], rel=0.02)   # the top speed uses all of military
     assert row.afterburner[1] > hi                                           # afterburner goes faster
+
+
+def test_the_patch_linearized_has_the_references_modes(ref, arrow):
+    from arrow_analog.flight.arrow import patch_modes
+    from arrow_analog.flight.modes import modes
+    tr = trim(0.9, 30000, ref)
+    got = {m.name: m.eigenvalue for m in patch_modes(arrow, tr)}
+    want = {m.name: m.eigenvalue for m in modes(ref, tr)}
+    assert set(got) == set(want) == {"short period", "phugoid", "height mode"}
+    for name in want:
+        assert abs(got[name] - want[name]) < 5e-3 * abs(want[name]) + 1e-5, name
