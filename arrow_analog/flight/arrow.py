@@ -18,10 +18,11 @@ from .reference import STATE, Controls, Reference
 PATCH = Path(__file__).resolve().parent.parent.parent / "patches" / "arrow"
 
 #: reference state -> (integrator, its output net)
-INTEGRATORS = {"V": ("I_V", "-V/50"), "alpha": ("I_A", "2a"), "q": ("I_Q", "2q"),
-               "theta": ("I_TH", "2th"), "h": ("I_H", "h/800")}
+INTEGRATORS = {"V": ("I_V", "-V/50"), "alpha": ("I_A", "2a"), "beta": ("I_B", "2b"), "p": ("I_P", "p/4"),
+               "q": ("I_Q", "2q"), "r": ("I_R", "r"), "phi": ("I_PH", "phi/2"), "theta": ("I_TH", "2th"),
+               "psi": ("I_PS", "psi/2"), "h": ("I_H", "h/800")}
 #: control -> (input block, its output net)
-CONTROLS = {"de": ("DE", "2de"), "pla": ("PLA", "50pla")}
+CONTROLS = {"de": ("DE", "2de"), "da": ("DA", "2da"), "dr": ("DR", "2dr"), "pla": ("PLA", "50pla")}
 
 
 def load_arrow(path=PATCH):
@@ -34,10 +35,12 @@ def settings(machine, x, u: Controls) -> dict:
     out = {}
     for name, value in zip(STATE, x):
         block, net = INTEGRATORS[name]
-        out[f"{block}.ic"] = machine.net(net).scale * float(value)
-    for name, value in (("de", u.de), ("pla", u.pla)):
+        if block in machine.patch.blocks:
+            out[f"{block}.ic"] = machine.net(net).scale * float(value)
+    for name in CONTROLS:
         block, net = CONTROLS[name]
-        out[f"{block}.offset"] = machine.net(net).scale * float(value)
+        if block in machine.patch.blocks:
+            out[f"{block}.offset"] = machine.net(net).scale * float(getattr(u, name))
     return out
 
 
@@ -110,8 +113,8 @@ def control_history(trim_controls: Controls, inputs: dict):
         return vs[j] + (vs[j + 1] - vs[j]) * (t - ts[j]) / (ts[j + 1] - ts[j])
 
     def u(t):
-        return Controls(de=trim_controls.de + (value("de", t) if "de" in tables else 0.0),
-                        pla=trim_controls.pla + (value("pla", t) if "pla" in tables else 0.0))
+        return Controls(**{n: getattr(trim_controls, n) + (value(n, t) if n in tables else 0.0)
+                           for n in ("de", "da", "dr", "pla")})
     return u, sorted(b for b in breaks if b > 0)
 
 
@@ -145,14 +148,15 @@ def agreement(flight, ref: Reference | None = None) -> dict:
     out = {}
     for j, name in enumerate(STATE):
         _, net = INTEGRATORS[name]
-        if net in rec.nets:
+        if net in rec.nets and INTEGRATORS[name][0] in flight.machine.patch.blocks:
             out[name] = float(np.max(np.abs(rec.volts(net) - flight.machine.net(net).scale * X[:, j])))
     return out
 
 
 #: the envelope runs of the issue: trim points and the inputs flown from each
 ENVELOPE_POINTS = ((0.3, 5000.0), (0.9, 30000.0), (1.5, 40000.0))
-ENVELOPE_INPUTS = {"1 deg elevator doublet": {"de": {"doublet": {"t": 1.0, "width": 1.0, "v": 1.0}}}}
+ENVELOPE_INPUTS = {"1 deg elevator doublet": {"de": {"doublet": {"t": 1.0, "width": 1.0, "v": 1.0}}},
+                   "2 deg rudder doublet": {"dr": {"doublet": {"t": 1.0, "width": 1.0, "v": 2.0}}}}
 
 
 @dataclass(frozen=True)
@@ -206,7 +210,9 @@ def patch_modes(machine, tr, ref: Reference | None = None):
     from .modes import modes_of, patch_jacobian
     st = settings(machine, tr.state, tr.controls)
     x = machine.program.initial_state(_params(machine, st))
-    return modes_of(patch_jacobian(machine, x, st))
+    names = [n for n in STATE if INTEGRATORS[n][0] in machine.patch.blocks]
+    states = [machine.program.state_of[INTEGRATORS[n][0]] for n in names]
+    return modes_of(patch_jacobian(machine, x, st, states=states), names)
 
 
 def _params(machine, st):

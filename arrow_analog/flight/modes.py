@@ -1,10 +1,13 @@
 """Modes: the equations linearized about trim, their eigenvalues named.
 
-The Jacobian of (V', α', q', θ', h') with respect to (V, α, q, θ, h) is
-taken by central differences about the trim state; its eigenvalues are
-the aircraft's modes.  A complex pair is named by its frequency (the faster
-pair is the short period, the slower the phugoid); a real root near zero
-is the height mode.
+The Jacobian of the state derivatives is taken by central differences
+about the trim state.  In wings-level trim the longitudinal states (V, α,
+q, θ, h) and the lateral ones (β, p, r, φ, ψ) do not couple, so each block's
+eigenvalues are named on their own: longitudinally the faster complex pair
+is the short period, the slower the phugoid, the real root near zero the
+height mode; laterally the complex pair is the Dutch roll, the fast real
+root the roll subsidence, the slow one the spiral, and the zero root the
+heading (ψ does not feed back).
 """
 from __future__ import annotations
 
@@ -12,11 +15,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .reference import STATE, Reference
+from .reference import LATERAL, LONGITUDINAL, STATE, Reference
 from .trim import Trim
 
 #: a step for each state in the central differences
-_STEPS = {"V": 0.1, "alpha": 1e-3, "q": 1e-3, "theta": 1e-3, "h": 1.0}
+_STEPS = {"V": 0.1, "alpha": 1e-3, "beta": 1e-3, "p": 1e-3, "q": 1e-3, "r": 1e-3,
+          "phi": 1e-3, "theta": 1e-3, "psi": 1e-3, "h": 1.0}
 
 
 @dataclass(frozen=True)
@@ -38,8 +42,10 @@ class Mode:
             period = 2 * np.pi / abs(lam.imag)
             return (f"{self.name:<14}{lam.real:>+10.4f} ±{abs(lam.imag):.4f}j  ωn {self.wn:8.4f} rad/s  "
                     f"ζ {self.zeta:+.4f}  period {period:8.2f} s")
-        tc = -1.0 / lam.real if lam.real != 0 else float("inf")
-        what = "time constant" if tc > 0 else "doubling time" if np.isfinite(tc) else "neutral"
+        if lam.real == 0:
+            return f"{self.name:<14}{lam.real:>+10.4f}{'':>10}  neutral"
+        tc = -1.0 / lam.real
+        what = "time constant" if tc > 0 else "doubling time"
         return f"{self.name:<14}{lam.real:>+10.4f}{'':>10}  {what} {abs(tc):10.2f} s"
 
 
@@ -55,44 +61,58 @@ def jacobian(ref: Reference, tr: Trim) -> np.ndarray:
     return J
 
 
-def patch_jacobian(machine, x_volts, settings: dict, step: float = 1e-3) -> np.ndarray:
+def patch_jacobian(machine, x_volts, settings: dict, step: float = 1e-3, states=None) -> np.ndarray:
     """The patch's own Jacobian, in machine volts, by central differences on its integrators.
 
     The patch is settled in OP mode at each perturbed state and its integrators'
     input rates read: the machine linearized as it stands, independent of the
     reference.  Its eigenvalues are the modes (scaling does not change them).
+    ``states`` picks (and orders) the state indices to linearize over.
     """
     x0 = np.asarray(x_volts, float)
-    n = len(x0)
+    idx = list(range(len(x0))) if states is None else list(states)
+    n = len(idx)
     J = np.zeros((n, n))
-    for j in range(n):
+    for j, sj in enumerate(idx):
         cols = []
         for sgn in (1.0, -1.0):
             x = x0.copy()
-            x[j] += sgn * step
+            x[sj] += sgn * step
             machine.settle("OP", x=x, set=settings)
-            cols.append(machine.last_derivatives.copy())
+            cols.append(machine.last_derivatives[idx].copy())
         J[:, j] = (cols[0] - cols[1]) / (2 * step)
     return J
 
 
 def modes(ref: Reference, tr: Trim) -> list[Mode]:
-    """The longitudinal modes of the reference at a trim, fastest first."""
-    return modes_of(jacobian(ref, tr))
+    """The modes of the reference at a trim."""
+    return modes_of(jacobian(ref, tr), STATE)
 
 
-def modes_of(J) -> list[Mode]:
-    """The modes named from a Jacobian's eigenvalues."""
-    lam = np.linalg.eigvals(J)
-    pairs = sorted([l for l in lam if l.imag > 1e-9], key=abs, reverse=True)
-    reals = sorted([l.real for l in lam if abs(l.imag) <= 1e-9], key=abs, reverse=True)
+def modes_of(J, names) -> list[Mode]:
+    """The modes named from a Jacobian whose rows and columns are the states ``names``."""
+    names = list(names)
     out = []
-    names = ["short period", "phugoid"]
-    for i, l in enumerate(pairs):
-        out.append(Mode(names[i] if i < len(names) else f"oscillation {i + 1}", complex(l)))
-    for i, r in enumerate(reals):
-        name = "height mode" if i == len(reals) - 1 else ("short-period root" if not pairs else "real root")
-        out.append(Mode(name, complex(r)))
+    long_ = [names.index(n) for n in LONGITUDINAL if n in names]
+    lat = [names.index(n) for n in LATERAL if n in names]
+    if long_:
+        lam = np.linalg.eigvals(J[np.ix_(long_, long_)])
+        pairs = sorted([l for l in lam if l.imag > 1e-9], key=abs, reverse=True)
+        reals = sorted([l.real for l in lam if abs(l.imag) <= 1e-9], key=abs, reverse=True)
+        for i, l in enumerate(pairs):
+            out.append(Mode(["short period", "phugoid"][i] if i < 2 else f"oscillation {i + 1}", complex(l)))
+        for i, r in enumerate(reals):
+            out.append(Mode("height mode" if i == len(reals) - 1 else "real root", complex(r)))
+    if lat:
+        lam = np.linalg.eigvals(J[np.ix_(lat, lat)])
+        pairs = [l for l in lam if l.imag > 1e-9]
+        reals = sorted([l.real for l in lam if abs(l.imag) <= 1e-9], key=abs, reverse=True)
+        for l in pairs:
+            out.append(Mode("Dutch roll", complex(l)))
+        named = ["roll subsidence", "spiral", "heading"]
+        for i, r in enumerate(reals):
+            name = "heading" if abs(r) < 1e-7 else (named[i] if i < 2 else "real root")
+            out.append(Mode(name, complex(0.0 if name == "heading" else r)))
     return out
 
 

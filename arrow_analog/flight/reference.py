@@ -52,20 +52,29 @@ import numpy as np
 
 from . import aircraft as ac
 
-STATE = ("V", "alpha", "q", "theta", "h")
-UNITS = {"V": "ft/s", "alpha": "deg", "q": "deg/s", "theta": "deg", "h": "ft"}
+STATE = ("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "h")
+UNITS = {"V": "ft/s", "alpha": "deg", "beta": "deg", "p": "deg/s", "q": "deg/s", "r": "deg/s",
+         "phi": "deg", "theta": "deg", "psi": "deg", "h": "ft"}
+LONGITUDINAL = ("V", "alpha", "q", "theta", "h")
+LATERAL = ("beta", "p", "r", "phi", "psi")
 # the sheets' constants as printed (the machine's pot settings), not recomputed
 K_PITCH_DAMP = ac.PRINTED_NOTES["S c^2 a0 rho0 / 4 Iy"]    # 1.907
 K_PITCH = ac.PRINTED_NOTES["S P0 gamma c / 2 Iy"]          # 140.78
+K_YAW_DAMP = ac.PRINTED_NOTES["S b^2 a0 rho0 / 4 Iz"]      # 4.485
+K_YAW = ac.PRINTED_NOTES["S P0 gamma b / 2 Iz"]            # 200.25
+K_ROLL_DAMP = ac.S * ac.B**2 * ac.A0 * ac.RHO0 / (4 * ac.IX)   # 27.04 (no sheet note: computed)
+K_ROLL = ac.S * ac.P0 * ac.GAMMA * ac.B / (2 * ac.IX)           # 1206.3 (no sheet note: computed)
 
 
 @dataclass(frozen=True)
 class Controls:
-    """Elevator (deg) and power lever (0..1 military fraction, 1..2 into afterburner)."""
+    """Elevator, aileron, rudder (deg) and power lever (0..1 military fraction, 1..2 into afterburner)."""
 
     de: float = 0.0
     pla: float = 1.0
     thrust: float | None = None     # lb: when given, the thrust itself (trim solves for it)
+    da: float = 0.0
+    dr: float = 0.0
 
 
 class Reference:
@@ -125,52 +134,108 @@ class Reference:
         return self.thrust(M, h, 1.0), self.thrust(M, h, 2.0)
 
     # ------------------------------------------------------------------ equations
+    def lateral(self, M, h, alpha, beta, u: Controls):
+        """(CY, Cn, Cl, elastic tail load per unit q S) from cards 20-46, 63, 70-75, sheet 1's forms.
+
+        Per radian of β, δr, δa; α in degrees.  The fin's elastic loss
+        (f20 + f21 α) g20 takes side force off, and its load times the arm of
+        card 44 takes yawing moment off; its rolling moment (the arm Z of sheet 1)
+        has no value in the report and is left out.
+        """
+        a = alpha / ac.DEG
+        g20 = self.f(71, h)
+        elastic = (self.f(23, M) + self.f(24, M) * a) * g20
+        cy_b = self.f(20, M) + self.f(63, M) * alpha - elastic
+        cy_dr = self.f(25, M) - self.f(26, M) * self.f(70, h)
+        cn_b = self.f(27, M) + self.f(28, M) * a
+        cn_dr = (self.f(29, M) + self.f(30, M) * a) * (1.0 - self.f(31, M) * self.f(72, h))
+        cn_da = (self.f(32, M) + self.f(34, M) * a) * (1.0 - self.f(35, M) * self.f(73, h))
+        cl_b = self.f(39, M) + self.f(40, M) * a
+        cl_dr = self.f(41, M) - self.f(42, M) * self.f(74, h)
+        cl_da = self.f(43, M) * (1.0 - self.f(35, M) * self.f(73, h))
+        b, dr, da = beta / ac.DEG, u.dr / ac.DEG, u.da / ac.DEG
+        CY = cy_b * b + cy_dr * dr
+        Cn = cn_b * b + cn_dr * dr + cn_da * da
+        Cl = cl_b * b + cl_dr * dr + cl_da * da
+        return CY, Cn, Cl, elastic * b
+
     def signals(self, x, u: Controls) -> dict:
         """Every quantity of the equations at state x, by name: what each net of the patch should carry.
 
         The patch's nets name these quantities (``quantity: CL``), so that the
         static check can read each amplifier against them.
         """
-        V, alpha, q, theta, h = x
+        V, alpha, beta, p, q, r, phi, theta, psi, h = x
         inv_a, p_ratio, arho = self.atmosphere(h)
         M = V * inv_a
         mpp = M * M * p_ratio
         Qs = 0.5 * ac.GAMMA * ac.P0 * mpp * ac.S
         CL, cl_alpha, cla, a0 = self.lift(M, h, alpha, u.de)
         CD = self.drag(M, CL, u.de)
-        L, D = Qs * CL, Qs * CD
+        CY, Cn, Cl, etl = self.lateral(M, h, alpha, beta, u)
+        L, D, Y = Qs * CL, Qs * CD, Qs * CY
         T = self.thrust(M, h, u.pla) if u.thrust is None else u.thrust
         fz = -L - D * alpha / ac.DEG
         fx = L * alpha / ac.DEG - D
-        th = math.radians(theta)          # a resolver turns true degrees
+        th, ph = math.radians(theta), math.radians(phi)
+        sth, cth, sph, cph = math.sin(th), math.cos(th), math.sin(ph), math.cos(ph)
+        # V' and alpha' together (sheet 1: each holds the other)
         A = V * alpha / ac.DEG**2
-        Bv = -ac.G * math.sin(th) + (T + fx) / ac.MASS - A * q
-        C = q + ac.DEG / V * (ac.G * math.cos(th) + fz / ac.MASS)
+        Bv = -ac.G * sth + (T + fx) / ac.MASS - A * q
+        C = q - p * beta / ac.DEG + ac.DEG / V * (ac.G * cth * cph + fz / ac.MASS)
         Vdot = (A * C + Bv) / (1.0 + A * alpha / V)
         adot = C - alpha / V * Vdot
+        By = ac.G * cth * sph - Vdot * beta / ac.DEG + Y / ac.MASS
+        bdot = alpha * p / ac.DEG - r + ac.DEG / V * By
+        # moments
         cm = self.moment(M, h, cl_alpha, u.de)
         qdot = (ac.DEG * K_PITCH * mpp * cm
-                + K_PITCH_DAMP * arho * (self.f(18, M) * q + self.f(19, M) * adot))
-        hdot = V * (math.sin(th) - alpha / ac.DEG * math.cos(th))
+                + K_PITCH_DAMP * arho * (self.f(18, M) * q + self.f(19, M) * adot)
+                + ((ac.IZ - ac.IX) * r * p - ac.IXZ * p * p) / (ac.IY * ac.DEG))
+        g26 = self.f(75, h)
+        pd_aero = (ac.DEG * K_ROLL * mpp * Cl
+                   + K_ROLL_DAMP * arho * (self.f(45, M) - self.f(46, M) * g26) * p)
+        rd_aero = (ac.DEG * K_YAW * mpp * Cn
+                   + K_YAW_DAMP * arho * (self.f(36, M) * r + self.f(37, M) * p)
+                   + ac.DEG * Qs * etl * self.f(44, M) / ac.IZ)   # the fin's elastic load on card 44's arm (ft)
+        k1, k2, k3 = ac.IXZ / ac.IX, ac.IXZ / ac.IZ, (ac.IX - ac.IY) / ac.IZ
+        Ap = k1 * p * q / ac.DEG + pd_aero
+        Br = k3 * p * q / ac.DEG + rd_aero
+        pdot = (Ap + k1 * Br) / (1.0 - k1 * k2)
+        rdot = (Br + k2 * Ap) / (1.0 - k1 * k2)
+        # Euler angles (sheet 3.18) and altitude (sheet 3.7)
+        qr = q * sph + r * cph
+        phidot = p + qr * sth / cth
+        thetadot = q * cph - r * sph
+        psidot = qr / cth
+        hdot = V * (sth - alpha / ac.DEG * cth * cph - beta / ac.DEG * cth * sph)
         return {
-            "V": V, "alpha": alpha, "q": q, "theta": theta, "h": h, "de": u.de, "pla": u.pla,
+            "V": V, "alpha": alpha, "beta": beta, "p": p, "q": q, "r": r, "phi": phi, "theta": theta,
+            "psi": psi, "h": h, "de": u.de, "da": u.da, "dr": u.dr, "pla": u.pla,
             "M": M, "M^2": M * M, "M^3": M ** 3, "P/P0": p_ratio, "M^2 P/P0": mpp, "a rho/a0 rho0": arho,
             "1/a": inv_a, "alpha0E": a0, "alpha - alpha0E": alpha - a0, "CLalphaE": cla,
             "CL": CL, "CL(alpha)": cl_alpha, "CL^2": CL * CL, "CL de": CL * u.de, "de^2": u.de ** 2,
-            "CD": CD, "CM": cm, "T": T, "L": L, "D": D, "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS,
-            "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q, "qdot": qdot, "hdot": hdot,
-            "sin theta": math.sin(th), "cos theta": math.cos(th), "nz": -fz / (ac.MASS * ac.G),
+            "CD": CD, "CM": cm, "CY": CY, "Cn": Cn, "Cl": Cl, "T": T, "L": L, "D": D, "Y": Y,
+            "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS, "Y/m": Y / ac.MASS,
+            "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q, "57.3 Bz/V": ac.DEG / V * (ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS),
+            "57.3 By/V": ac.DEG / V * By, "p beta": p * beta, "alpha p": alpha * p, "qdot": qdot,
+            "betadot": bdot, "pdot": pdot, "rdot": rdot, "phidot": phidot, "thetadot": thetadot,
+            "psidot": psidot, "hdot": hdot, "By": By,
+            "sin theta": sth, "cos theta": cth, "sin phi": sph, "cos phi": cph,
+            "cos theta cos phi": cth * cph, "cos theta sin phi": cth * sph,
+            "nz": -fz / (ac.MASS * ac.G), "ny": Y / (ac.MASS * ac.G),
             "M^2 P/P0 CL": mpp * CL, "M^2 P/P0 CD": mpp * CD, "M^2 P/P0 CM": mpp * cm,
-            "Bz": ac.G * math.cos(th) - Vdot * alpha / ac.DEG + fz / ac.MASS,
+            "Bz": ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS,
             "V alpha": V * alpha, "V alpha (alphadot - q)": V * alpha * (adot - q),
             "g1": self.f(66, h), "g2": self.f(92, h), "g3": self.f(67, h), "g9": self.f(68, h),
-            "g10": self.f(69, h), "q_dyn": Qs / ac.S,
+            "g10": self.f(69, h), "q_dyn": Qs / ac.S, "elastic tail load": Qs * etl,
         }
 
     def derivatives(self, x, u: Controls) -> np.ndarray:
-        """d/dt of (V, α, q, θ, h) at state x under controls u."""
+        """d/dt of the state (V, α, β, p, q, r, φ, θ, ψ, h) at x under controls u."""
         s = self.signals(x, u)
-        return np.array([s["Vdot"], s["alphadot"], s["qdot"], s["q"], s["hdot"]])
+        return np.array([s["Vdot"], s["alphadot"], s["betadot"], s["pdot"], s["qdot"], s["rdot"],
+                         s["phidot"], s["thetadot"], s["psidot"], s["hdot"]])
 
     def outputs(self, x, u: Controls) -> dict:
         """Derived quantities: Mach, CL, CD, CM, thrust, normal load factor."""

@@ -35,7 +35,7 @@ class Trim:
 
     @property
     def state(self) -> np.ndarray:
-        return np.array([self.V, self.alpha, 0.0, self.theta, self.h])
+        return np.array([self.V, self.alpha, 0.0, 0.0, 0.0, 0.0, 0.0, self.theta, 0.0, self.h])
 
     @property
     def controls(self) -> Controls:
@@ -61,8 +61,8 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
 
     def residual(z):
         alpha, de, thrust, theta = z
-        d = ref.derivatives([V, alpha, 0.0, theta, h], Controls(de, thrust=thrust * 1000.0))
-        return [d[0] / 10.0, d[1], d[2], d[4] / 10.0]
+        d = ref.derivatives([V, alpha, 0.0, 0.0, 0.0, 0.0, 0.0, theta, 0.0, h], Controls(de, thrust=thrust * 1000.0))
+        return [d[0] / 10.0, d[1], d[4], d[9] / 10.0]
 
     z, _info, ier, msg = fsolve(residual, guess or [3.0, 0.0, 5.0, 3.0], full_output=True, xtol=1e-13)
     alpha, de, thrust, theta = (float(v) for v in z)
@@ -80,6 +80,6 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
         raise NoTrim(f"{where}: it needs negative thrust ({thrust:,.0f} lb): the aircraft would dive")
     # the power lever that gives that thrust: linear in military, then in afterburner
     pla = thrust / T_mil if thrust <= T_mil else 1.0 + (thrust - T_mil) / (T_ab - T_mil)
-    out = ref.outputs([V, alpha, 0.0, theta, h], Controls(de, pla))
+    out = ref.outputs([V, alpha, 0.0, 0.0, 0.0, 0.0, 0.0, theta, 0.0, h], Controls(de, pla))
     return Trim(mach=mach, h=h, V=V, alpha=alpha, de=de, pla=pla, theta=theta, thrust=out["T"],
                 drag=out["CD"] * out["q_dyn"] * ac.S, CL=out["CL"])

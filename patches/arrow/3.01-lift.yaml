@@ -16,7 +16,9 @@ nets:
   2a:         {quantity: alpha, unit: deg, scale: 2}
   -2a:        {quantity: alpha, unit: deg, scale: -2}
   -2adot:     {quantity: alphadot, unit: deg/s, scale: -2}
-  2adz:       {quantity: alphadot - q, unit: deg/s, scale: 2}
+  2adq:       {quantity: alphadot - q, unit: deg/s, scale: 2}
+  -pb/200:    {quantity: p beta, unit: deg^2/s, scale: -0.005}
+  2adz:       {quantity: 57.3 Bz/V, unit: deg/s, scale: 2}
   c58:        {quantity: card 58 wiper, unit: V, scale: 1}
   c92:        {quantity: g2, unit: "1", scale: 100}
   -50g2:      {quantity: g2, unit: "1", scale: -50}
@@ -44,7 +46,9 @@ blocks:
   - {name: DE, kind: input, signal: {constant: 0}, out: 2de, source: "elevator, 2 V per degree (cards 4, 16)"}
   - {name: I_A, kind: integrator, in: {-2adot: 1}, out: 2a, ic: 0, source: "alpha = integral of alpha'"}
   - {name: A_MA, kind: summer, in: {2a: 1}, out: -2a, source: "reconstructed: inverter"}
-  - {name: A_AD, kind: summer, in: {2q: 1, 2adz: 1}, out: -2adot, source: "alpha' = q + (57.3/V) Bz"}
+  - {name: A_AD, kind: summer, in: {2q: 1, 2adz: 1, -pb/200: 6.980802792}, out: -2adot, source: "alpha' = q - p beta/57.3 + (57.3/V) Bz (sheet 3.1's sign of p beta)"}
+  - {name: M_PB, kind: multiplier, x: p/4, y: -2b, out: -pb/200, source: "p beta"}
+  - {name: A_ADQ, kind: summer, in: {-2adot: 1, 2q: 1}, out: 2adq, source: "alpha' - q, for the drag sheet"}
   # alpha0E = [58] - [59] g2
   - {name: C58, kind: card, card: 58, servo: MACH, exc: +ref, out: c58, source: "card 58: alpha0, 100 V"}
   - {name: C92, kind: card, card: 92, servo: ALT, exc: +ref, out: c92, source: "card 92: g2, 100 V gives 100 g2"}
@@ -70,8 +74,8 @@ blocks:
   - {name: M_LZ, kind: multiplier, servo: MPP, y: 20CZ, k: 10, out: 80MPPCZ, source: "sheet 3.10: M^2 P/P0 servo pot"}
   - {name: A_LZ, kind: summer, in: {80MPPCZ: 1}, out: -80MPPCZ, source: "reconstructed: inverter"}
   - {name: M_VDA, kind: multiplier, x: 2Vdot, y: -2a, k: 5, out: -Vda/5, source: "V' alpha (sheet 1)"}
-  - {name: A_BZ, kind: summer, in: {100cos: 0.161, -Vda/5: 0.04363001745, -80MPPCZ: 6.631834795},
-     out: -0.5Bz, source: "g cos theta - V' alpha/57.3 + Fz/m; 6.6318 = (0.7 P0 S/m) / 80 x 0.5"}
+  - {name: A_BZ, kind: summer, in: {100ctcp: 0.161, -Vda/5: 0.04363001745, -80MPPCZ: 6.631834795},
+     out: -0.5Bz, source: "g cos theta cos phi - V' alpha/57.3 + Fz/m; 6.6318 = (0.7 P0 S/m) / 80 x 0.5"}
   # 57.3 Bz / V by division
   - {name: M_VZ, kind: multiplier, x: V/50, y: 2adz, k: 10, out: Vz, source: "reconstructed: division loop feedback"}
   - {name: HG_AD, kind: highgain, in: {-0.5Bz: 0.4584000000, Vz: 1}, out: 2adz,

@@ -42,7 +42,7 @@ blocks:
   - {name: A_CX, kind: summer, in: {4CLa: 0.8726003490, -200CD: 1}, out: -200CX, source: "CL alpha/57.3 - CD"}
   - {name: M_X, kind: multiplier, servo: MPP, y: -200CX, k: 5, out: -400MPPCX, source: "sheet 3.10: M^2 P/P0 servo pot"}
   - {name: M_VA, kind: multiplier, x: -V/50, y: 2a, k: 10, out: -Va/250, source: "V alpha"}
-  - {name: M_VAAD, kind: multiplier, x: -Va/250, y: 2adz, k: 10, out: -VaAdz, source: "V alpha (alpha' - q)"}
+  - {name: M_VAAD, kind: multiplier, x: -Va/250, y: 2adq, k: 10, out: -VaAdz, source: "V alpha (alpha' - q)"}
   - {name: A_VD, kind: summer, in: {-VaAdz: 0.7614313691, 100sin: 0.644, -400MPPCX: 5.305467836, -T/1000: 1.169590643},
      out: 2Vdot, source: "sheet 1: V'; gains 2x1250/57.3^2, 2g/100, 2(0.7 P0 S/m)/400, 2000/m"}
   - {name: I_V, kind: integrator, in: {2Vdot: 0.01}, out: -V/50, ic: -17.91, source: "V = integral of V' (the report's -V/50 trunk)"}

@@ -35,6 +35,8 @@ nets:
   c19:     {quantity: card 19 wiper, unit: V, scale: 1}
   -0.2qdot: {quantity: qdot, unit: deg/s^2, scale: -0.2}
   2q:      {quantity: q, unit: deg/s, scale: 2}
+  rp/400:  {quantity: r p, unit: deg^2/s^2, scale: 0.0025}
+  -p2/1600: {quantity: p^2, unit: deg^2/s^2, scale: -0.000625}
   -2q:     {quantity: q, unit: deg/s, scale: -2}
 blocks:
   - {name: C68, kind: card, card: 68, servo: ALT, exc: -ref, out: c68, source: "card 68: g9, -100 V"}
@@ -59,7 +61,9 @@ blocks:
   - {name: A_ADR, kind: summer, in: {c89: {R: 1.0}}, out: 2adr, source: "card 19's input a rho alpha'/a0 rho0"}
   - {name: C18, kind: card, card: 18, servo: MACH, exc: -2qr, out: c18, source: "card 18: M CMq"}
   - {name: C19, kind: card, card: 19, servo: MACH, exc: 2adr, out: c19, source: "card 19: M CMalphadot"}
-  - {name: A_QD, kind: summer, in: {c18: {R: 1.0}, c19: {R: 2.0}, 1010MPPCM: 1.597365149},
-     out: -0.2qdot, source: "q'; 1.5974 = 0.2 x 57.3 x 140.78 / 1010"}
+  - {name: A_QD, kind: summer, in: {c18: {R: 1.0}, c19: {R: 2.0}, 1010MPPCM: 1.597365149, rp/400: 1.355962620, -p2/1600: 0.1607917558},
+     out: -0.2qdot, source: "q'; 1.5974 = 0.2 x 57.3 x 140.78 / 1010; the inertia terms (Iz-Ix)/Iy rp/57.3 - Ixz/Iy p^2/57.3"}
+  - {name: M_RP, kind: multiplier, x: r, y: p/4, out: rp/400, source: "r p (inertia coupling)"}
+  - {name: M_PP, kind: multiplier, x: p/4, y: -p/4, out: -p2/1600, source: "p^2 (inertia coupling)"}
   - {name: I_Q, kind: integrator, in: {-0.2qdot: 10}, out: 2q, ic: 0, source: "q = integral of q'"}
   - {name: A_MQ, kind: summer, in: {2q: 1}, out: -2q, source: "reconstructed: inverter"}

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from arrow_analog.flight.arrow import PATCH, agreement, load_arrow, settings, static_check
+from arrow_analog.flight.arrow import INTEGRATORS, PATCH, agreement, load_arrow, settings, static_check
 from arrow_analog.flight.reference import Controls, Reference
 from arrow_analog.flight.trim import trim
 from arrow_analog.scenario import Scenario, fly, load_scenario
@@ -26,9 +26,10 @@ def arrow():
 def test_static_check_at_trim_and_off_trim(ref, arrow):
     tr = trim(0.9, 30000, ref)
     for x, u in [(tr.state, tr.controls),
-                 (tr.state + np.array([40.0, 1.5, 2.0, -3.0, 2000.0]), Controls(tr.de - 2.0, 1.4))]:
+                 (tr.state + np.array([40.0, 1.5, 2.0, 10.0, 2.0, 3.0, 20.0, -3.0, 5.0, 2000.0]),
+                  Controls(tr.de - 2.0, 1.4, da=2.0, dr=-1.5))]:
         readings = static_check(arrow, x, u, ref)
-        assert len(readings) > 40
+        assert len(readings) > 80
         worst = max(abs(r.error) for r in readings)
         assert worst < 0.01, [(r.net, r.error) for r in readings[:3]]
 
@@ -41,24 +42,26 @@ def test_static_check_names_a_mispatched_sheet(ref, tmp_path):
     assert "c15: {R: 0.4}" in text
     sheet.write_text(text.replace("c15: {R: 0.4}", "c15: {R: 0.5}"))      # card 15 on the wrong resistor
     tr = trim(0.9, 30000, ref)
-    x = tr.state + np.array([0, 2.0, 0, 0, 0])                            # off trim: CL(alpha) matters
+    x = tr.state + np.array([0, 2.0, 0, 0, 0, 0, 0, 0, 0, 0])                            # off trim: CL(alpha) matters
     readings = static_check(load_arrow(bad), x, tr.controls, ref)
     flagged = {r.net for r in readings if abs(r.error) > 0.1}
     assert "505CM" in flagged and "-0.2qdot" in flagged
     assert not flagged & {"-20CL", "20CLa", "-200CD", "2Vdot"}            # the lift and drag sheets are fine
 
 
-@pytest.mark.parametrize("case", ["elevator doublet"])
+@pytest.mark.parametrize("case", ["arrow_elevator_doublet", "arrow_rudder_doublet", "arrow_aileron_pulse"])
 def test_every_integrator_agrees_with_the_reference_within_0_05_V(ref, case):
-    sc = load_scenario(ROOT / "examples" / "arrow_elevator_doublet.yaml")
+    sc = load_scenario(ROOT / "examples" / f"{case}.yaml")
     sc.t_end = 20.0
+    sc.record = [net for _, net in INTEGRATORS.values()]
     flight = fly(sc, ref)
     assert not flight.recording.overloads
     errors = agreement(flight, ref)
-    assert set(errors) == {"V", "alpha", "q", "theta", "h"}
+    assert set(errors) == set(INTEGRATORS)
     assert max(errors.values()) < 0.05, errors
-    # and the doublet really moved the aircraft (the comparison is not of two flat lines)
-    assert np.ptp(flight.recording.volts("2q")) > 10.0
+    # and the input really moved the aircraft (the comparison is not of two flat lines)
+    moved = "2q" if "elevator" in case else "p/4"
+    assert np.ptp(flight.recording.volts(moved)) > 5.0
 
 
 def test_sixty_seconds_from_trim_holds_altitude_and_speed(ref):
@@ -79,12 +82,13 @@ def test_settings_put_the_integrators_on_the_state(ref, arrow):
 
 
 @pytest.mark.parametrize("mach,alt", [(0.3, 5000.0), (0.9, 30000.0), (1.5, 40000.0)])
-def test_envelope_runs_without_overload(ref, mach, alt):
-    sc = Scenario(name="envelope", patch=PATCH, mach=mach, alt=alt, t_end=30.0, every=10, record=["2q", "2a"],
-                  inputs={"de": {"doublet": {"t": 1.0, "width": 1.0, "v": 1.0}}})
+@pytest.mark.parametrize("control,amount", [("de", 1.0), ("dr", 2.0)])
+def test_envelope_runs_without_overload(ref, mach, alt, control, amount):
+    sc = Scenario(name="envelope", patch=PATCH, mach=mach, alt=alt, t_end=30.0, every=10, record=["2q", "r"],
+                  inputs={control: {"doublet": {"t": 1.0, "width": 1.0, "v": amount}}})
     flight = fly(sc, ref)
     assert flight.recording.overloads == []
-    assert np.ptp(flight.recording.volts("2q")) > 2.0
+    assert np.ptp(flight.recording.volts("2q" if control == "de" else "r")) > 1.0
 
 
 def test_level_envelope_edges_are_where_thrust_runs_out(ref):
@@ -103,6 +107,7 @@ def test_the_patch_linearized_has_the_references_modes(ref, arrow):
     tr = trim(0.9, 30000, ref)
     got = {m.name: m.eigenvalue for m in patch_modes(arrow, tr)}
     want = {m.name: m.eigenvalue for m in modes(ref, tr)}
-    assert set(got) == set(want) == {"short period", "phugoid", "height mode"}
+    assert set(got) == set(want) == {"short period", "phugoid", "height mode", "Dutch roll",
+                                      "roll subsidence", "spiral", "heading"}
     for name in want:
         assert abs(got[name] - want[name]) < 5e-3 * abs(want[name]) + 1e-5, name

@@ -34,7 +34,7 @@ def test_trim_m09_30000ft_is_the_reports_sanity_check(ref):
 def test_sixty_seconds_from_trim_holds_altitude_and_speed(ref):
     tr = trim(0.9, 30000, ref)
     t, X = ref.simulate(tr.state, 60.0, tr.controls, t_eval=np.linspace(0, 60, 601))
-    assert np.max(np.abs(X[:, 4] - 30000)) < 50.0
+    assert np.max(np.abs(X[:, 9] - 30000)) < 50.0
     assert np.max(np.abs(X[:, 0] - tr.V)) < 5.0
 
 
@@ -44,16 +44,18 @@ def test_modes_predict_the_nonlinear_time_response(ref):
     tr = trim(0.9, 30000, ref)
     J = jacobian(ref, tr)
     lam, vec = np.linalg.eig(J)
-    assert sorted(np.round(lam, 10), key=abs) == sorted(np.round([m.eigenvalue for m in modes(ref, tr)]
-                                                                  + [m.eigenvalue.conjugate() for m in modes(ref, tr)
-                                                                     if m.eigenvalue.imag], 10), key=abs)
-    dx0 = np.array([0.0, 0.05, 0.0, 0.0, 0.0])
+    named = [m.eigenvalue for m in modes(ref, tr)]
+    named += [e.conjugate() for e in named if e.imag]
+    assert len(named) == len(lam) == 10
+    for e in named:            # every named mode is an eigenvalue of the whole Jacobian
+        assert np.min(np.abs(lam - e)) < 1e-6 * max(1.0, abs(e))
+    dx0 = np.array([0.0, 0.05, 0.02, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     c = np.linalg.solve(vec, dx0)
     t = np.linspace(0, 6, 601)
     lin = np.real((vec * c) @ np.exp(np.outer(lam, t))).T
     _, X = ref.simulate(tr.state + dx0, 6.0, tr.controls, t_eval=t)
-    q_nl = X[:, 2]
-    assert np.max(np.abs(q_nl - lin[:, 2])) < 0.02 * np.max(np.abs(q_nl))
+    for j in (4, 3):      # q and p: a longitudinal and a lateral mode
+        assert np.max(np.abs(X[:, j] - lin[:, j])) < 0.02 * np.max(np.abs(X[:, j]))
 
 
 def test_no_trim_says_why(ref):
