@@ -111,3 +111,16 @@ def test_the_patch_linearized_has_the_references_modes(ref, arrow):
                                       "roll subsidence", "spiral", "heading"}
     for name in want:
         assert abs(got[name] - want[name]) < 5e-3 * abs(want[name]) + 1e-5, name
+
+
+def test_sheet_3_17_lists_every_card_the_patch_uses(arrow):
+    import yaml
+    notes = yaml.safe_load((PATCH / "3.17-function-generators.yaml").read_text())["notes"]
+    listed = set()
+    for line in notes.splitlines():
+        parts = line.split()
+        if len(parts) == 6 and parts[0].isdigit() and parts[4] == "sheet":
+            listed.add((int(parts[0]), parts[3], parts[5]))
+    used = {(b.options["card"], b.name, b.sheet) for b in arrow.patch.blocks.values()
+            if b.kind.name == "card" and "card" in b.options}
+    assert listed == used and len(used) > 60
