@@ -22,7 +22,7 @@ from numba import njit
 
 from .elements import (CARD, DEADZONE, DIODE, HIGHGAIN, INPUT, LIMITER, MACHINE_UNIT, MULTIPLIER,
                        POT, RELAY, RESOLVER, SERVO, SUMMER)
-from .program import HDR
+from .program import HDR, NONE
 
 OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
 MU = MACHINE_UNIT
@@ -170,7 +170,7 @@ def _exec(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             v[out] = x * c - y * sn
             v[code[q - 2]] = x * sn + y * c
         elif op == INPUT:
-            if code[q - 2] >= 0:
+            if code[q - 2] != NONE:
                 v[out] = par[p] + _interp(tab_x, tab_y, code[q - 2], code[q - 1], t)
             else:
                 v[out] = par[p] + par[p + 1] * math.sin(2.0 * math.pi * par[p + 2] * t + par[p + 3] * DEG) + par[p + 4]

@@ -49,6 +49,8 @@ Arrays = namedtuple("Arrays", [
 
 #: ints in a record's header in ``code``: op, block, out, n, p0, aux, aux2 (then n input nets)
 HDR = 7
+#: "none" in ``code``, whose entries are unsigned (an unsigned index needs no wrap-around test)
+NONE = 0xFFFFFFFF
 
 OP, HOLD, IC = 0, 1, 2
 MODES = {"OP": OP, "HOLD": HOLD, "IC": IC}
@@ -240,14 +242,18 @@ def compile_patch(patch: Patch, cards=None) -> Program:
     amps = [i for i, n in enumerate(block_names) if patch.blocks[n].kind.amplifier]
     i64 = lambda xs: np.asarray(xs, dtype=np.int64)  # noqa: E731
     f64 = lambda xs: np.asarray(xs, dtype=np.float64)  # noqa: E731
+    u32 = lambda xs: np.asarray(xs, dtype=np.uint32)  # noqa: E731  (indices that are never "none")
+    servos = [i for i in range(nb) if cols["op"][i] == E.SERVO and cols["st"][i] >= 0]
+    for c in ("out", "in0", "in1", "p0", "st"):
+        cols[c] = u32([v if v >= 0 else NONE for v in cols[c]])
     arrays = Arrays(
         **{c: v for c, v in cols.items() if c not in ("shaft", "out2")},
-        in_net=i64(in_net), in_gain=f64(in_gain), par=f64(par), tab_x=f64(tab_x), tab_y=f64(tab_y),
-        code=i64(code), gain=f64(gains), segments=i64(segments).reshape(-1, 4),
+        in_net=u32(in_net), in_gain=f64(in_gain), par=f64(par), tab_x=f64(tab_x), tab_y=f64(tab_y),
+        code=np.asarray([c if c >= 0 else NONE for c in code], dtype=np.uint32), gain=f64(gains), segments=i64(segments).reshape(-1, 4),
         loop_pc=i64(loop_pc).reshape(-1, 3), loop_tear=i64(tears), lt0=i64(lt0),
-        integ=i64([i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]),
-        servos=i64([i for i in range(nb) if cols["op"][i] == E.SERVO and cols["st"][i] >= 0]),
-        amps=i64(amps),
+        integ=u32([i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]),
+        servos=u32(servos),
+        amps=u32(amps),
         amp_int=i64([1 if cols["op"][i] == E.INTEGRATOR else 0 for i in amps]),
     )
     prog = Program(arrays=arrays, patch=patch, net_index=net_index, net_names=net_names,
