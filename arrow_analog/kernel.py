@@ -109,13 +109,15 @@ def _exec(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             for k in range(n):
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
-            dem[i] = -s
+            if commit:                          # overloads are read at the commit only
+                dem[i] = -s
             v[out] = _clip(-s)
         elif op == POT:
             v[out] = par[p + 3] * v[code[q]]
         elif op == MULTIPLIER:
             e = par[p] * v[code[q]] * v[code[q + 1]] / MU
-            dem[i] = e
+            if commit:
+                dem[i] = e
             v[out] = _clip(e)
         elif op == CARD:
             f = _interp(tab_x, tab_y, code[q - 2], code[q - 1], v[code[q + 1]])
