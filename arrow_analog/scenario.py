@@ -5,6 +5,8 @@ A scenario file::
     scenario: 1 degree elevator doublet at M 0.9, 30,000 ft
     patch: ../patches/arrow          # relative to this file
     trim: {mach: 0.9, alt: 30000}    # the start: steady level flight (the reference's trim)
+    ics: {beta: 2.0, phi: 10.0}      # optional: states set explicitly, on top of the trim
+                                     # (V ft/s, alpha beta phi theta psi deg, p q r deg/s, h ft)
     inputs:                          # added to the trim, in the control's units
       de: {doublet: {t: 1.0, width: 1.0, v: 1.0}}      # deg
       pla: {step: {t: 5, v: 0.1}}                      # power lever
@@ -25,7 +27,7 @@ import yaml
 
 from .netlist import PatchError, Problem, signal_problem
 
-_KEYS = {"scenario", "patch", "trim", "inputs", "t_end", "dt", "record", "every"}
+_KEYS = {"scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "record", "every"}
 DEFAULT_RECORD = ["2a", "2q", "2th", "-V/50", "h/800", "10nz"]
 
 
@@ -40,6 +42,7 @@ class Scenario:
     mach: float
     alt: float
     inputs: dict = field(default_factory=dict)
+    ics: dict = field(default_factory=dict)
     t_end: float = 30.0
     dt: float = 1e-3
     every: int = 1
@@ -79,6 +82,15 @@ def load_scenario(path) -> Scenario:
     if not isinstance(trim, dict) or set(trim) - {"mach", "alt"} or not all(
             isinstance(trim.get(k), (int, float)) for k in ("mach", "alt")):
         raise ScenarioError(f"{where}: trim: give {{mach: M, alt: FT}}")
+    from .flight.reference import STATE
+    ics = doc.get("ics") or {}
+    if not isinstance(ics, dict):
+        raise ScenarioError(f"{where}: ics: a mapping of state: value ({', '.join(STATE)})")
+    for name, value in ics.items():
+        if name not in STATE:
+            raise ScenarioError(f"{where}: ics: unknown state {name!r} (states: {', '.join(STATE)})")
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ScenarioError(f"{where}: ics: {name}: a number, not {value!r}")
     inputs = doc.get("inputs") or {}
     from .flight.arrow import CONTROLS
     if not isinstance(inputs, dict):
@@ -99,7 +111,7 @@ def load_scenario(path) -> Scenario:
         if key in doc and (not isinstance(doc[key], (int, float)) or doc[key] <= 0):
             raise ScenarioError(f"{where}: {key}: a positive number of seconds")
     return Scenario(name=str(doc.get("scenario", path.stem)), patch=patch, mach=float(trim["mach"]),
-                    alt=float(trim["alt"]), inputs=dict(inputs), t_end=float(doc.get("t_end", 30.0)),
+                    alt=float(trim["alt"]), inputs=dict(inputs), ics={k: float(v) for k, v in ics.items()}, t_end=float(doc.get("t_end", 30.0)),
                     dt=float(doc.get("dt", 1e-3)), every=int(doc.get("every", 1)), record=record, file=where)
 
 
@@ -112,6 +124,7 @@ class Flight:
     recording: object
     trim: object
     settings: dict
+    start: object = None          # the state flown from: the trim, with any explicit ics
 
 
 def build_machine(patch, inputs: dict):
@@ -137,8 +150,12 @@ def fly(sc: Scenario, ref=None, progress=None) -> Flight:
     from .flight.reference import Reference
     from .flight.trim import trim
     ref = ref or Reference()
+    from .flight.reference import STATE
     tr = trim(sc.mach, sc.alt, ref)
     m = build_machine(sc.patch, sc.inputs)
-    st = settings(m, tr.state, tr.controls)
+    x0 = tr.state.copy()
+    for name, value in sc.ics.items():
+        x0[STATE.index(name)] = value
+    st = settings(m, x0, tr.controls)
     rec = m.run(sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, set=st, progress=progress)
-    return Flight(sc, m, rec, tr, st)
+    return Flight(sc, m, rec, tr, st, x0)

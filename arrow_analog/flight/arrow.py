@@ -144,7 +144,8 @@ def agreement(flight, ref: Reference | None = None) -> dict:
     """Each integrator's largest difference, in machine volts, between the patch's run and the reference."""
     ref = ref or Reference()
     rec = flight.recording
-    X = reference_flight(ref, flight.trim.state, flight.trim.controls, flight.scenario.inputs, rec.t)
+    start = flight.start if flight.start is not None else flight.trim.state
+    X = reference_flight(ref, start, flight.trim.controls, flight.scenario.inputs, rec.t)
     out = {}
     for j, name in enumerate(STATE):
         _, net = INTEGRATORS[name]

@@ -124,3 +124,24 @@ def test_sheet_3_17_lists_every_card_the_patch_uses(arrow):
     used = {(b.options["card"], b.name, b.sheet) for b in arrow.patch.blocks.values()
             if b.kind.name == "card" and "card" in b.options}
     assert listed == used and len(used) > 60
+
+
+def test_a_scenario_with_explicit_ics_agrees_with_the_reference(ref):
+    sc = load_scenario(ROOT / "examples" / "arrow_sideslip_release.yaml")
+    sc.t_end = 20.0
+    sc.record = [net for _, net in INTEGRATORS.values()]
+    flight = fly(sc, ref)
+    assert flight.recording.volts("2b")[0] == pytest.approx(6.0)        # beta starts at 3 degrees
+    errors = agreement(flight, ref)
+    assert max(errors.values()) < 0.05, errors
+
+
+def test_scenario_errors_name_the_file_and_key(tmp_path):
+    from arrow_analog.scenario import ScenarioError
+    bad = tmp_path / "s.yaml"
+    bad.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\nics: {gamma: 3}\n")
+    with pytest.raises(ScenarioError, match=r"s.yaml: ics: unknown state 'gamma'"):
+        load_scenario(bad)
+    bad.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\ninputs: {de: {wobble: 1}}\n")
+    with pytest.raises(ScenarioError, match=r"inputs: de: unknown signal 'wobble'"):
+        load_scenario(bad)
