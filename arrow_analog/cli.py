@@ -44,7 +44,7 @@ def _fail(message: str, code: int = 1):
 def cmd_run(args) -> int:
     from .machine import LoopError, load
     from .netlist import PatchError
-    from .recording import free_name, may_write
+    from .recording import free_name
     from .scenario import is_scenario
 
     default_job = args.patch is None
@@ -89,7 +89,7 @@ def _fly(args, path, default_job) -> int:
     from .flight.trim import NoTrim
     from .machine import LoopError
     from .netlist import PatchError
-    from .recording import free_name, may_write
+    from .recording import free_name
     from .scenario import ScenarioError, fly, load_scenario
 
     try:

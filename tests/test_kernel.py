@@ -90,7 +90,7 @@ blocks:
   - {name: R, kind: relay, ctl: e, a: gnd, b: +ref, hysteresis: 40, out: rel}
 """)
     rec = m.run(3.0, dt=1e-3)
-    e, rel, t = rec.volts("e"), rec.volts("rel"), rec.t
+    rel, t = rec.volts("rel"), rec.t
     on = t[np.argmax(rel > 0)]
     off = t[np.flatnonzero(rel > 0)[-1]]
     assert on == pytest.approx(0.4, abs=2e-3)            # e rises past +20 V

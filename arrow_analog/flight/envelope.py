@@ -29,13 +29,7 @@ def _needs(ref, M, h):
     try:
         tr = trim(M, h, ref)
     except NoTrim as e:
-        text = str(e)
-        if "needs" in text and "lb of thrust" in text:
-            need = float(text.split("needs ")[1].split(" lb")[0].replace(",", ""))
-            return need, 0.0
-        if "α =" in text:
-            return None
-        return None
+        return None if e.thrust is None else (e.thrust, e.alpha)
     return tr.thrust, tr.alpha
 
 

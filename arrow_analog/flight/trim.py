@@ -17,7 +17,16 @@ ALPHA_MAX = 25.0       # deg: beyond it the cards (linear in α) are no longer t
 
 
 class NoTrim(ValueError):
-    """No steady level flight here; the message says why."""
+    """No steady level flight here; the message says why.
+
+    ``thrust`` (lb) and ``alpha`` (deg) are what level flight would need, where
+    the solver found them (None where it did not converge).
+    """
+
+    def __init__(self, message, thrust=None, alpha=None):
+        super().__init__(message)
+        self.thrust = thrust
+        self.alpha = alpha
 
 
 @dataclass(frozen=True)
@@ -70,14 +79,16 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
     if ier != 1 or np.max(np.abs(residual(z))) > 1e-8:
         raise NoTrim(f"{where}: the solver did not converge ({' '.join(msg.split())})")
     if abs(alpha) > ALPHA_MAX:
-        raise NoTrim(f"{where}: it needs α = {alpha:.1f}°, beyond the cards' {ALPHA_MAX:g}°")
+        raise NoTrim(f"{where}: it needs α = {alpha:.1f}°, beyond the cards' {ALPHA_MAX:g}°",
+                     thrust * 1000.0, alpha)
     thrust *= 1000.0
     T_mil, T_ab = ref.thrust_limits(mach, h)
     if thrust > max(T_mil, T_ab):
         raise NoTrim(f"{where}: level flight needs {thrust:,.0f} lb of thrust; military gives "
-                     f"{T_mil:,.0f} lb, full afterburner {T_ab:,.0f} lb")
+                     f"{T_mil:,.0f} lb, full afterburner {T_ab:,.0f} lb", thrust, alpha)
     if thrust < 0:
-        raise NoTrim(f"{where}: it needs negative thrust ({thrust:,.0f} lb): the aircraft would dive")
+        raise NoTrim(f"{where}: it needs negative thrust ({thrust:,.0f} lb): the aircraft would dive",
+                     thrust, alpha)
     # the power lever that gives that thrust: linear in military, then in afterburner
     pla = thrust / T_mil if thrust <= T_mil else 1.0 + (thrust - T_mil) / (T_ab - T_mil)
     out = ref.outputs([V, alpha, 0.0, 0.0, 0.0, 0.0, 0.0, theta, 0.0, h], Controls(de, pla))

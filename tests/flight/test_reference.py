@@ -4,7 +4,7 @@ import pytest
 
 from arrow_analog.flight import aircraft as ac
 from arrow_analog.flight.modes import jacobian, modes
-from arrow_analog.flight.reference import Controls, Reference
+from arrow_analog.flight.reference import Reference
 from arrow_analog.flight.trim import NoTrim, trim
 
 
