@@ -81,7 +81,7 @@ def _wsum(a, i, v):
 
 
 @njit(cache=True)
-def _exec(a, pc, pc1, pf, t, v, dem, mem, commit, res):
+def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
     """Run the patch program ``a.code[pc:pc1]`` at time t, writing output nets in v.
 
     Each record is ``op, block, out, n, p0, aux, aux2`` and then its n input
@@ -225,16 +225,16 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
     n = a.lt0[j + 1] - t0
     J, res, res2, dy, _info = ws
     b0, b1, f0 = a.loop_pc[j, 0], a.loop_pc[j, 1], a.loop_pc[j, 2]
-    _exec(a, b0, b1, f0, t, v, dem, mem, False, res)
+    _run_records(a, b0, b1, f0, t, v, dem, mem, False, res)
     for m in range(n):                       # finite-difference Jacobian
         o = a.out[a.loop_tear[t0 + m]]
         y = v[o]
         v[o] = y + LOOP_FD
-        _exec(a, b0, b1, f0, t, v, dem, mem, False, res2)
+        _run_records(a, b0, b1, f0, t, v, dem, mem, False, res2)
         v[o] = y
         for r in range(n):
             J[r, m] = (res2[r] - res[r]) / LOOP_FD
-    _exec(a, b0, b1, f0, t, v, dem, mem, False, res)
+    _run_records(a, b0, b1, f0, t, v, dem, mem, False, res)
     converged = False
     for _it in range(LOOP_MAXIT):        # chord iteration on the one Jacobian
         for r in range(n):
@@ -250,7 +250,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
             break
         for m in range(n):
             v[a.out[a.loop_tear[t0 + m]]] += dy[m]
-        _exec(a, b0, b1, f0, t, v, dem, mem, False, res)
+        _run_records(a, b0, b1, f0, t, v, dem, mem, False, res)
     if not converged:
         return LOOP_DIVERGED
     clipped = False
@@ -262,7 +262,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
             v[a.out[i]] = _clip(y)
             clipped = True
     if clipped or commit:                    # settle the body on the final (clipped) tears
-        _exec(a, b0, b1, f0, t, v, dem, mem, commit, res2)
+        _run_records(a, b0, b1, f0, t, v, dem, mem, commit, res2)
     return OK
 
 
@@ -284,7 +284,7 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
     for g in range(a.segments.shape[0]):    # runs of records, and the loops between them
         j = a.segments[g, 3]
         if j < 0:
-            _exec(a, a.segments[g, 0], a.segments[g, 1], a.segments[g, 2], t, v, dem, mem, commit, ws[1])
+            _run_records(a, a.segments[g, 0], a.segments[g, 1], a.segments[g, 2], t, v, dem, mem, commit, ws[1])
         else:
             status = _loop(a, j, t, v, dem, mem, commit, ws)
             if status != OK:
