@@ -185,6 +185,10 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             r += 1
 
 
+#: the same records interpreter, inlined into the evaluation (no call, no array references taken per step)
+_run_records_inline = njit(cache=True, inline="always")(_run_records.py_func)
+
+
 @njit(cache=True)
 def _solve(J, rhs, n, dx):
     """dx = J^-1 rhs by Gaussian elimination with partial pivoting; False if singular."""
@@ -266,7 +270,7 @@ def _loop(a, j, t, v, dem, mem, commit, ws):
     return OK
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
     """Settle every net at (t, x) and write the state derivatives in dx. Returns a status."""
     for q in range(a.integ.shape[0]):
@@ -284,7 +288,8 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
     for g in range(a.segments.shape[0]):    # runs of records, and the loops between them
         j = a.segments[g, 3]
         if j < 0:
-            _run_records(a, a.segments[g, 0], a.segments[g, 1], a.segments[g, 2], t, v, dem, mem, commit, ws[1])
+            _run_records_inline(a, a.segments[g, 0], a.segments[g, 1], a.segments[g, 2], t, v, dem, mem, commit,
+                                ws[1])
         else:
             status = _loop(a, j, t, v, dem, mem, commit, ws)
             if status != OK:
@@ -325,7 +330,7 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
     return OK
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _commit(a, n, t, x, xraw, v, dem, mem, mode, k1, ws, ev_n, ev_s, ev_mode, ev, ic,
             ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row):
     """The first stage of step n: events, IC resets, evaluation, overload latch, recording."""
