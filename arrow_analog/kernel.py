@@ -1,8 +1,10 @@
 """The fixed-step kernel: numba-compiled, over the flat arrays of a :class:`~arrow_analog.program.Program`.
 
 One evaluation settles every net at an instant: stateful outputs from the
-state, then the blocks in ``order`` (loops solved by Newton iteration on their
-high-gain amplifiers), then the derivatives of the integrators and servos.
+state, then the patch program's records in settling order, segment by
+segment (loops solved by Newton iteration on their high-gain amplifiers),
+then the derivatives of the integrators and servos.  The evaluation and the
+records interpreter are inlined into the step loop, so a step makes no calls.
 :func:`run` steps it with an explicit Runge–Kutta tableau (``A``, ``b``,
 ``c``); the first stage of each step is also the step's *commit*: it is what
 is recorded, what latches overloads and what advances relays with
@@ -11,7 +13,7 @@ hysteresis.  Compiled with ``cache=True`` and without fastmath, so that
 bit-identical results.
 
 Status codes returned by :func:`run`: ``OK``, ``HALTED`` (first overload, when
-asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (``err[1]`` is the loop).
+asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the workspace's last array holds the loop).
 """
 from __future__ import annotations
 
