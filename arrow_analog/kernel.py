@@ -86,8 +86,8 @@ def _wsum(a, i, v):
 def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
     """Run the patch program ``a.code[pc:pc1]`` at time t, writing output nets in v.
 
-    Each record is ``op, block, out, n, p0, aux, aux2`` and then its n input
-    nets; the gains of summing inputs follow in ``a.gain`` from ``pf`` on.  The
+    Each record is ``op | n << 8, out, p0, block, aux, aux2`` and then its n
+    input nets; the gains of summing inputs follow in ``a.gain`` from ``pf`` on.  The
     records lie in the order the blocks settle, so the kernel reads them
     straight through.  A high-gain amplifier (met only in a loop's body)
     writes its residual ``y/G + sum(N E)`` to ``res`` instead of an output.
@@ -99,11 +99,11 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
     tab_y = a.tab_y
     r = 0
     while pc < pc1:
-        op = code[pc]
-        i = code[pc + 1]
-        out = code[pc + 2]
-        n = code[pc + 3]
-        p = code[pc + 4]
+        w = code[pc]
+        op = w & 255
+        n = w >> 8
+        out = code[pc + 1]
+        p = code[pc + 2]
         q = pc + HDR
         pc = q + n
         if op == SUMMER:
@@ -112,14 +112,14 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
             if commit:                          # overloads are read at the commit only
-                dem[i] = -s
+                dem[code[q - 3]] = -s
             v[out] = _clip(-s)
         elif op == POT:
             v[out] = par[p + 3] * v[code[q]]
         elif op == MULTIPLIER:
             e = par[p] * v[code[q]] * v[code[q + 1]] / MU
             if commit:
-                dem[i] = e
+                dem[code[q - 3]] = e
             v[out] = _clip(e)
         elif op == CARD:
             f = _interp(tab_x, tab_y, code[q - 2], code[q - 1], v[code[q + 1]])
@@ -138,6 +138,7 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             e1 = v[code[q]]
             h = par[p]
             if h > 0.0:
+                i = code[q - 3]
                 on = mem[i]
                 if e1 > 0.5 * h:
                     on = 1.0

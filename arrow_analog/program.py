@@ -20,8 +20,8 @@ Per block ``i`` (what the bookkeeping needs: states, overloads, parameters):
 =========  ===========================================================
 
 The *patch program* ``code`` is what the kernel reads at every evaluation:
-one record per block, in the order the blocks settle, ``op, block, out, n,
-p0, aux, aux2`` followed by the block's n input nets (a card's or
+one record per block, in the order the blocks settle, ``op | n << 8, out,
+p0, block, aux, aux2`` followed by the block's n input nets (a card's or
 resolver's shaft last; a resolver's second output in ``aux``).  The gains of
 summing inputs follow one another in ``gain``.  ``segments`` rows are
 ``(pc0, pc1, pf0, -1)``, a run of records, or ``(0, 0, 0, j)``, solve loop j,
@@ -47,8 +47,8 @@ Arrays = namedtuple("Arrays", [
     "integ", "servos", "amps", "amp_int",
 ])
 
-#: ints in a record's header in ``code``: op, block, out, n, p0, aux, aux2 (then n input nets)
-HDR = 7
+#: ints in a record's header in ``code``: op | n << 8, out, p0, block, aux, aux2 (then n input nets)
+HDR = 6
 #: "none" in ``code``, whose entries are unsigned (an unsigned index needs no wrap-around test)
 NONE = 0xFFFFFFFF
 
@@ -218,7 +218,7 @@ def compile_patch(patch: Patch, cards=None) -> Program:
             aux = int(cols["out2"][i])
         if op in (E.SUMMER, E.SERVO, E.HIGHGAIN):
             gains.extend(in_gain[k0:k1])
-        code.extend([op, i, int(cols["out"][i]), len(nets), int(cols["p0"][i]), aux, aux2] + nets)
+        code.extend([op | (len(nets) << 8), int(cols["out"][i]), int(cols["p0"][i]), i, aux, aux2] + nets)
 
     for item in order:
         if isinstance(item, tuple):
