@@ -4,7 +4,8 @@ The patch has 300 blocks: 40 integrators (20 damped oscillators, coupled),
 sums of 2-5 inputs, 8 function cards on 2 servos, 12 multipliers, 6 relays
 and 14 limiters, wired at random (fixed seed) so that nothing is special.
 ``arrow-analog bench`` prints RK4 steps per second for the numba kernel and
-the pure-Python oracle, and the wall time of a cached ``arrow-analog run``.
+the pure-Python oracle, the same for the Arrow patch flying its default
+scenario, and the wall time of a cached ``arrow-analog run``.
 """
 from __future__ import annotations
 
@@ -85,6 +86,23 @@ def _time(fn, repeat):
     return statistics.median(times), min(times), max(times)
 
 
+def arrow_steps_per_s(scenario, repeat) -> float:
+    """RK4 steps per second of the Arrow patch flying a scenario from its trim."""
+    from .flight.arrow import settings
+    from .flight.trim import trim
+    from .scenario import build_machine, load_scenario
+    sc = load_scenario(scenario)
+    tr = trim(sc.mach, sc.alt)
+    m = build_machine(sc.patch, sc.inputs)
+    st = settings(m, tr.state, tr.controls)
+    n = int(round(sc.t_end / sc.dt))
+    med, lo, hi = _time(lambda: m.run(sc.t_end, dt=sc.dt, every=10, record=sc.record, set=st, progress=False),
+                        repeat)
+    print(f"the Arrow patch ({len(m.patch.blocks)} blocks), RK4, {scenario.stem}: {n / med:,.0f} steps/s  "
+          f"(median of {repeat}: {med:.3f} s for {sc.t_end:g} s at {sc.dt * 1e3:g} ms; min {lo:.3f}, max {hi:.3f})")
+    return n / med
+
+
 def main(args) -> int:
     m = synthetic_machine()
     kinds = {}
@@ -100,10 +118,11 @@ def main(args) -> int:
           f"{args.seconds:g} s at 1 ms; min {lo:.3f}, max {hi:.3f})")
     med_e, _, _ = _time(lambda: m.run(args.seconds, dt=dt, every=10, method="euler", progress=False), args.repeat)
     print(f"kernel (numba), Euler: {n / med_e:,.0f} steps/s")
+    root = Path(__file__).resolve().parent.parent
+    arrow_steps_per_s(root / "examples" / "arrow_elevator_doublet.yaml", args.repeat)
     no = 200
     med_o, _, _ = _time(lambda: m.run(no * dt, dt=dt, engine="oracle", progress=False), 1)
     print(f"oracle (pure Python), RK4: {no / med_o:,.0f} steps/s  ({med_o:.2f} s for {no} steps)")
-    root = Path(__file__).resolve().parent.parent
     patch = root / "examples" / "decay.yaml"
     cmd = [sys.executable, "-m", "arrow_analog.cli", "run", str(patch), "--t-end", "1"]
     subprocess.run(cmd, capture_output=True, check=True)          # make sure the cache is warm

@@ -288,11 +288,11 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
         elif pos > a.par[p + 4]:
             pos = a.par[p + 4]
         v[a.out[i]] = pos
-    for g in range(a.segments.shape[0]):    # runs of records, and the loops between them
-        j = a.segments[g, 3]
+    segs = a.segments if commit else a.stage_segments    # the whole patch, or what the derivatives need
+    for g in range(segs.shape[0]):          # runs of records, and the loops between them
+        j = segs[g, 3]
         if j < 0:
-            _run_records_inline(a, a.segments[g, 0], a.segments[g, 1], a.segments[g, 2], t, v, dem, mem, commit,
-                                ws[1])
+            _run_records_inline(a, segs[g, 0], segs[g, 1], segs[g, 2], t, v, dem, mem, commit, ws[1])
         else:
             status = _loop(a, j, t, v, dem, mem, commit, ws)
             if status != OK:

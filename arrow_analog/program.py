@@ -27,6 +27,13 @@ summing inputs follow one another in ``gain``.  ``segments`` rows are
 ``(pc0, pc1, pf0, -1)``, a run of records, or ``(0, 0, 0, j)``, solve loop j,
 whose body is the records ``loop_pc[j]`` = ``(pc0, pc1, pf0)`` and whose tear
 variables (the high-gain amplifiers) are ``loop_tear[lt0[j]:lt0[j+1]]``.
+
+``segments`` is the whole patch, settled at each step's commit (what is
+recorded and checked for overload).  ``stage_segments``, read at the other
+stages of a Runge–Kutta step, holds only the blocks that the integrators and
+servos depend on (:func:`derivative_cone`); their records follow the whole
+program's in ``code``.  A block that feeds only a recorder trace or a
+voltmeter is not evaluated between commits, where nothing reads it.
 """
 from __future__ import annotations
 
@@ -34,16 +41,17 @@ import math
 from collections import namedtuple
 from dataclasses import dataclass
 
+import networkx as nx
 import numpy as np
 
 from . import elements as E
-from .graph import evaluation_order, net_of, patch_graph, validate
+from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
 from .netlist import Patch, PatchError, Problem, signal_points
 
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
     "in_net", "in_gain", "par", "tab_x", "tab_y",
-    "code", "gain", "segments", "loop_pc", "loop_tear", "lt0",
+    "code", "gain", "segments", "stage_segments", "loop_pc", "loop_tear", "lt0",
     "integ", "servos", "amps", "amp_int",
 ])
 
@@ -220,6 +228,11 @@ def compile_patch(patch: Patch, cards=None) -> Program:
             gains.extend(in_gain[k0:k1])
         code.extend([op | (len(nets) << 8), int(cols["out"][i]), int(cols["p0"][i]), i, aux, aux2] + nets)
 
+    def run_of(segs):
+        """The open run of records at the end of ``segs``, opened if need be."""
+        if not segs or segs[-1][3] >= 0:
+            segs.append((len(code), len(code), len(gains), -1))
+
     for item in order:
         if isinstance(item, tuple):
             _, names, tear_names = item
@@ -233,11 +246,21 @@ def compile_patch(patch: Patch, cards=None) -> Program:
             loops.append((names, tear_names))
             order_names.append(("loop", names, tear_names))
         elif not g.nodes[item]["stateful"]:
-            if not segments or segments[-1][3] >= 0:
-                segments.append((len(code), len(code), len(gains), -1))
+            run_of(segments)
             emit(block_index[item])
             segments[-1] = (segments[-1][0], len(code), segments[-1][2], -1)
             order_names.append(item)
+    # the stages' program: the same order, only the blocks the derivatives need
+    cone, stage_segments, j = derivative_cone(g), [], 0
+    for item in order:
+        if isinstance(item, tuple):
+            if item[1][0] in cone:       # a loop lies wholly in the cone or wholly outside it
+                stage_segments.append((0, 0, 0, j))
+            j += 1
+        elif not g.nodes[item]["stateful"] and item in cone:
+            run_of(stage_segments)
+            emit(block_index[item])
+            stage_segments[-1] = (stage_segments[-1][0], len(code), stage_segments[-1][2], -1)
 
     amps = [i for i, n in enumerate(block_names) if patch.blocks[n].kind.amplifier]
     i64 = lambda xs: np.asarray(xs, dtype=np.int64)  # noqa: E731
@@ -250,6 +273,7 @@ def compile_patch(patch: Patch, cards=None) -> Program:
         **{c: v for c, v in cols.items() if c not in ("shaft", "out2")},
         in_net=u32(in_net), in_gain=f64(in_gain), par=f64(par), tab_x=f64(tab_x), tab_y=f64(tab_y),
         code=np.asarray([c if c >= 0 else NONE for c in code], dtype=np.uint32), gain=f64(gains), segments=i64(segments).reshape(-1, 4),
+        stage_segments=i64(stage_segments).reshape(-1, 4),
         loop_pc=i64(loop_pc).reshape(-1, 3), loop_tear=i64(tears), lt0=i64(lt0),
         integ=u32([i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]),
         servos=u32(servos),
@@ -263,6 +287,31 @@ def compile_patch(patch: Patch, cards=None) -> Program:
         b = patch.blocks[name]
         _derive(b, arrays.par, int(arrays.p0[block_index[name]]), prog)
     return prog
+
+
+def derivative_cone(g) -> set:
+    """The algebraic blocks that the integrators' and servos' inputs depend on.
+
+    Between commits a Runge–Kutta stage needs only the state derivatives,
+    so only these blocks are evaluated there.
+
+    >>> from arrow_analog.netlist import loads
+    >>> from arrow_analog.graph import patch_graph
+    >>> g = patch_graph(loads('''
+    ... blocks:
+    ...   - {name: I1, kind: integrator, in: {s: 1}, out: x}
+    ...   - {name: A1, kind: summer, in: {x: 1}, out: s}
+    ...   - {name: A2, kind: summer, in: {x: 1}, out: display}
+    ... '''))
+    >>> sorted(derivative_cone(g))
+    ['A1']
+    """
+    h = algebraic_graph(g)
+    cone = set()
+    for n, d in g.nodes(data=True):
+        if d["stateful"]:
+            cone |= nx.ancestors(h, n)
+    return {n for n in cone if not g.nodes[n]["stateful"]}
 
 
 def _card_table(b, patch: Patch, cards):

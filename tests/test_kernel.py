@@ -118,3 +118,19 @@ blocks:
   - {name: A1, kind: summer, in: {a: {R: 1.0}}, out: s}
 """)
     assert m.settle()["a"] == pytest.approx(100 * 0.5 / (1 + 0.25 / 10), rel=1e-14)
+
+
+def test_stages_evaluating_only_the_derivative_cone_change_nothing():
+    """Between commits only the blocks the states depend on are evaluated: bit-identical to all of them."""
+    import dataclasses
+
+    from arrow_analog.bench import synthetic_machine
+    from arrow_analog.machine import Machine
+    m = synthetic_machine()
+    a = m.program.arrays
+    words = lambda segs: sum(int(s1 - s0) for s0, s1, _, _ in segs)  # noqa: E731  (records' length in code)
+    assert 0 < words(a.stage_segments) < 0.7 * words(a.segments)
+    whole = Machine(dataclasses.replace(m.program, arrays=a._replace(stage_segments=a.segments)))
+    r1, r2 = m.run(2.0, dt=1e-3), whole.run(2.0, dt=1e-3)
+    assert np.array_equal(r1.data, r2.data)
+    assert np.array_equal(m.last_state, whole.last_state)
