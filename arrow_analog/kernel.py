@@ -1,19 +1,21 @@
 """The fixed-step kernel: numba-compiled, over the flat arrays of a :class:`~arrow_analog.program.Program`.
 
 One evaluation settles every net at an instant: stateful outputs from the
-state, then the patch program's records in settling order, segment by
-segment (loops solved by Newton iteration on their high-gain amplifiers),
-then the derivatives of the integrators and servos.  The evaluation and the
-records interpreter are inlined into the step loop, so a step makes no calls.
-:func:`run` steps it with an explicit Runge–Kutta tableau (``A``, ``b``,
-``c``); the first stage of each step is also the step's *commit*: it is what
-is recorded, what latches overloads and what advances relays with
-hysteresis.  Compiled with ``cache=True`` and without fastmath, so that
-:mod:`arrow_analog.oracle` (the same functions run as plain Python) gives
-bit-identical results.
+state, then the patch program's records in settling order (a loop's body
+run again and again by its closing record until its high-gain amplifiers
+are solved), then the derivatives of the integrators and servos.  The
+records interpreter is inlined into the evaluation and the evaluation into
+the step loop, so a step makes no calls.  :func:`run` steps it with an
+explicit Runge–Kutta tableau (``A``, ``b``, ``c``); the first stage of each
+step is also the step's *commit*: it settles the whole patch and is what is
+recorded, what latches overloads and what advances relays with hysteresis.
+The other stages settle only what the derivatives need.  Compiled with
+``cache=True`` and without fastmath, so that :mod:`arrow_analog.oracle` (the
+same functions run as plain Python) gives bit-identical results.
 
 Status codes returned by :func:`run`: ``OK``, ``HALTED`` (first overload, when
-asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the workspace's last array holds the loop).
+asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the workspace's ``info[0]``
+holds the loop).
 """
 from __future__ import annotations
 
@@ -24,15 +26,19 @@ from numba import njit
 
 from .elements import (CARD, DEADZONE, DIODE, HIGHGAIN, INPUT, LIMITER, MACHINE_UNIT, MULTIPLIER,
                        POT, RELAY, RESOLVER, SERVO, SUMMER)
-from .program import HDR, NONE
+from .program import HDR, LOOP_CLOSE, LOOP_OPEN, NONE
 
 OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
 MU = MACHINE_UNIT
 LOOP_TOL = 1e-9       # V: a loop is solved when the Newton step is below this
 LOOP_MAXIT = 50
+LOOP_CHORD = 3        # chord iterations on a loop's last Jacobian before it is found afresh
+BASE, FD, ITER, FINAL = 0, 1, 2, 3    # what the last pass of a loop's body was
 LOOP_FD = 1e-3        # V: finite-difference step for the loop Jacobian
 MODE_OP, MODE_HOLD, MODE_IC = 0, 1, 2
 DEG = math.pi / 180.0
+# unsigned offsets into the patch program (so that its indices stay unsigned)
+U1, U2, U3, U8, UHDR = np.uint64(1), np.uint64(2), np.uint64(3), np.uint32(8), np.uint64(HDR)
 
 
 @njit(cache=True, inline='always')
@@ -82,47 +88,96 @@ def _wsum(a, i, v):
     return s
 
 
-@njit(cache=True)
-def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
-    """Run the patch program ``a.code[pc:pc1]`` at time t, writing output nets in v.
+@njit(cache=True, inline="always")
+def _perturb(a, k, v):
+    """Raise tear ``a.loop_tear[k]`` by LOOP_FD for a Jacobian column; returns its value before."""
+    o = a.out[a.loop_tear[k]]
+    y = v[o]
+    v[o] = y + LOOP_FD
+    return y
+
+
+@njit(cache=True, inline="always")
+def _chord_step(a, j, n, ws):
+    """dy = -J^-1 R[0] for loop j (its last factored Jacobian); returns max |dy|."""
+    J, R, dy, piv = ws[0], ws[1], ws[2], ws[4]
+    for r in range(n):
+        dy[r] = -R[0, r]
+    _lu_solve(J, j, n, piv, dy)
+    step = 0.0
+    for q in range(n):
+        if abs(dy[q]) > step:
+            step = abs(dy[q])
+    return step
+
+
+@njit(cache=True, inline="always")
+def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
+    """Run the patch program ``a.code[pc:pc1]`` at time t, writing output nets in v. Returns a status.
 
     Each record is ``op | n << 8, out, p0, block, aux, aux2`` and then its n
     input nets; the gains of summing inputs follow in ``a.gain`` from ``pf`` on.  The
     records lie in the order the blocks settle, so the kernel reads them
-    straight through.  A high-gain amplifier (met only in a loop's body)
-    writes its residual ``y/G + sum(N E)`` to ``res`` instead of an output.
+    straight through.
+
+    A loop lies between a LOOP_OPEN and a LOOP_CLOSE record (``aux`` = the
+    loop's number j).  Each pass of its body leaves the high-gain
+    amplifiers' residuals ``y/G + sum(N E)`` in ``R[slot]``; LOOP_CLOSE
+    decides, from them, whether to run the body again, and jumps back if so.
+    It solves by chord iteration on the loop's last Jacobian (``ws``); a
+    Jacobian is found by finite differences, one pass per tear, when the
+    loop has none yet or LOOP_CHORD iterations on an old one have not
+    settled it.  The passes between are made with ``commit`` off; at a
+    commit (and whenever the last pass was not at the final tears) one more
+    pass settles the body with it.  The loop's state lives in locals here, so
+    that solving a loop makes no call.
     """
     code = a.code
     par = a.par
     gain = a.gain
     tab_x = a.tab_x
     tab_y = a.tab_y
+    J, R, dy, info, piv, have = ws
+    cm = commit                 # the commit flag of the records being run
+    slot = 0                    # which row of R a pass's residuals go to
     r = 0
+    j = 0                       # the loop being solved, and its state:
+    phase = BASE
+    it = 0
+    col = 0
+    yp = 0.0
+    fresh = False               # its Jacobian was found in this solve
+    stale = False               # the body's nets are those of a perturbed pass
+    pc = np.uint64(pc)          # unsigned: an index that cannot be negative needs no wrap-around code
+    pc1 = np.uint64(pc1)
+    pf = np.uint64(pf)
+    body_pc = pc
+    body_pf = pf
     while pc < pc1:
         w = code[pc]
         op = w & 255
-        n = w >> 8
-        out = code[pc + 1]
-        p = code[pc + 2]
-        q = pc + HDR
+        n = w >> U8
+        out = code[pc + U1]
+        p = code[pc + U2]
+        q = pc + UHDR
         pc = q + n
         if op == SUMMER:
             s = 0.0
             for k in range(n):
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
-            if commit:                          # overloads are read at the commit only
-                dem[code[q - 3]] = -s
+            if cm:                              # overloads are read at the commit only
+                dem[code[q - U3]] = -s
             v[out] = _clip(-s)
         elif op == POT:
             v[out] = par[p + 3] * v[code[q]]
         elif op == MULTIPLIER:
-            e = par[p] * v[code[q]] * v[code[q + 1]] / MU
-            if commit:
-                dem[code[q - 3]] = e
+            e = par[p] * v[code[q]] * v[code[q + U1]] / MU
+            if cm:
+                dem[code[q - U3]] = e
             v[out] = _clip(e)
         elif op == CARD:
-            f = _interp(tab_x, tab_y, code[q - 2], code[q - 1], v[code[q + 1]])
+            f = _interp(tab_x, tab_y, code[q - U2], code[q - U1], v[code[q + U1]])
             beta = par[p + 2]
             if beta > 0.0:
                 m = abs(f)
@@ -138,17 +193,17 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             e1 = v[code[q]]
             h = par[p]
             if h > 0.0:
-                i = code[q - 3]
+                i = code[q - U3]
                 on = mem[i]
                 if e1 > 0.5 * h:
                     on = 1.0
                 elif e1 < -0.5 * h:
                     on = 0.0
-                if commit:
+                if cm:
                     mem[i] = on
             else:
                 on = 1.0 if e1 > 0.0 else 0.0
-            v[out] = v[code[q + 2]] if on > 0.5 else v[code[q + 1]]
+            v[out] = v[code[q + U2]] if on > 0.5 else v[code[q + U1]]
         elif op == LIMITER:
             v[out] = _between(v[code[q]], par[p], par[p + 1])
         elif op == DEADZONE:
@@ -167,16 +222,16 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             else:
                 v[out] = e if e < 0.0 else 0.0
         elif op == RESOLVER:
-            th = v[code[q + 2]] * par[p] * DEG
+            th = v[code[q + U2]] * par[p] * DEG
             x = v[code[q]]
-            y = v[code[q + 1]]
+            y = v[code[q + U1]]
             c = math.cos(th)
             sn = math.sin(th)
             v[out] = x * c - y * sn
-            v[code[q - 2]] = x * sn + y * c
+            v[code[q - U2]] = x * sn + y * c
         elif op == INPUT:
-            if code[q - 2] != NONE:
-                v[out] = par[p] + _interp(tab_x, tab_y, code[q - 2], code[q - 1], t)
+            if code[q - U2] != NONE:
+                v[out] = par[p] + _interp(tab_x, tab_y, code[q - U2], code[q - U1], t)
             else:
                 v[out] = par[p] + par[p + 1] * math.sin(2.0 * math.pi * par[p + 2] * t + par[p + 3] * DEG) + par[p + 4]
         elif op == HIGHGAIN:
@@ -184,93 +239,127 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, res):
             for k in range(n):
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
-            res[r] = v[out] / par[p] + s
+            R[slot, r] = v[out] / par[p] + s
             r += 1
+        elif op == LOOP_OPEN:
+            j = code[q - U2]
+            body_pc = pc
+            body_pf = pf
+            phase = BASE
+            it = 0
+            fresh = False
+            stale = False
+            slot = 0
+            r = 0
+            cm = False
+        elif op == LOOP_CLOSE:
+            r = 0
+            t0 = a.lt0[j]
+            nt = a.lt0[j + 1] - t0
+            again = True
+            if phase == FINAL:
+                again = False
+            else:
+                chord = True
+                if phase == FD:                  # column col of the Jacobian
+                    for z in range(nt):
+                        J[j, z, col] = (R[1, z] - R[0, z]) / LOOP_FD
+                    v[a.out[a.loop_tear[t0 + col]]] = yp
+                    col += 1
+                    if col < nt:
+                        yp = _perturb(a, t0 + col, v)
+                        chord = False
+                    else:
+                        if not _factor(J, j, nt, piv):
+                            info[0] = j
+                            return LOOP_SINGULAR
+                        have[j] = 1
+                        fresh = True
+                        stale = True
+                elif phase == ITER:
+                    stale = False
+                    it += 1
+                elif have[j] == 0:               # BASE, and no Jacobian yet
+                    phase = FD
+                    col = 0
+                    yp = _perturb(a, t0, v)
+                    chord = False
+                if chord:
+                    if _chord_step(a, j, nt, ws) < LOOP_TOL:
+                        clipped = False
+                        for z in range(nt):
+                            b = a.loop_tear[t0 + z]
+                            y = v[a.out[b]]
+                            dem[b] = y
+                            if abs(y) > MU:
+                                v[a.out[b]] = _clip(y)
+                                clipped = True
+                        if clipped or stale or commit:
+                            phase = FINAL        # settle the body on the final (clipped) tears
+                        else:
+                            again = False
+                    elif it == LOOP_MAXIT:
+                        info[0] = j
+                        return LOOP_DIVERGED
+                    elif not fresh and it == LOOP_CHORD:   # an old Jacobian, slow: find it afresh
+                        phase = FD
+                        col = 0
+                        yp = _perturb(a, t0, v)
+                    else:
+                        for z in range(nt):
+                            v[a.out[a.loop_tear[t0 + z]]] += dy[z]
+                        phase = ITER
+            if again:
+                pc = body_pc
+                pf = body_pf
+                slot = 1 if phase == FD or phase == FINAL else 0
+                cm = commit and phase == FINAL
+            else:
+                cm = commit
+    return OK
 
 
-#: the same records interpreter, inlined into the evaluation (no call, no array references taken per step)
-_run_records_inline = njit(cache=True, inline="always")(_run_records.py_func)
-
-
-@njit(cache=True)
-def _solve(J, rhs, n, dx):
-    """dx = J^-1 rhs by Gaussian elimination with partial pivoting; False if singular."""
-    M = J[:n, :n].copy()
-    b = rhs[:n].copy()
+@njit(cache=True, inline="always")
+def _factor(J, j, n, piv):
+    """J[j, :n, :n] becomes its LU factors in place (partial pivoting, rows swapped as ``piv[j]``); False if singular."""
     for c in range(n):
-        piv = c
+        p = c
         for r in range(c + 1, n):
-            if abs(M[r, c]) > abs(M[piv, c]):
-                piv = r
-        if M[piv, c] == 0.0:
+            if abs(J[j, r, c]) > abs(J[j, p, c]):
+                p = r
+        piv[j, c] = p
+        if J[j, p, c] == 0.0:
             return False
-        if piv != c:
+        if p != c:
             for q in range(n):
-                tmp = M[c, q]
-                M[c, q] = M[piv, q]
-                M[piv, q] = tmp
-            tmp = b[c]
-            b[c] = b[piv]
-            b[piv] = tmp
+                tmp = J[j, c, q]
+                J[j, c, q] = J[j, p, q]
+                J[j, p, q] = tmp
         for r in range(c + 1, n):
-            f = M[r, c] / M[c, c]
-            for q in range(c, n):
-                M[r, q] -= f * M[c, q]
-            b[r] -= f * b[c]
-    for c in range(n - 1, -1, -1):
-        s = b[c]
-        for q in range(c + 1, n):
-            s -= M[c, q] * dx[q]
-        dx[c] = s / M[c, c]
+            f = J[j, r, c] / J[j, c, c]
+            J[j, r, c] = f
+            for q in range(c + 1, n):
+                J[j, r, q] -= f * J[j, c, q]
     return True
 
 
-@njit(cache=True)
-def _loop(a, j, t, v, dem, mem, commit, ws):
-    """Solve loop j: its high-gain outputs y such that y/G + sum(N E) = 0, to LOOP_TOL."""
-    t0 = a.lt0[j]
-    n = a.lt0[j + 1] - t0
-    J, res, res2, dy, _info = ws
-    b0, b1, f0 = a.loop_pc[j, 0], a.loop_pc[j, 1], a.loop_pc[j, 2]
-    _run_records(a, b0, b1, f0, t, v, dem, mem, False, res)
-    for m in range(n):                       # finite-difference Jacobian
-        o = a.out[a.loop_tear[t0 + m]]
-        y = v[o]
-        v[o] = y + LOOP_FD
-        _run_records(a, b0, b1, f0, t, v, dem, mem, False, res2)
-        v[o] = y
-        for r in range(n):
-            J[r, m] = (res2[r] - res[r]) / LOOP_FD
-    _run_records(a, b0, b1, f0, t, v, dem, mem, False, res)
-    converged = False
-    for _it in range(LOOP_MAXIT):        # chord iteration on the one Jacobian
-        for r in range(n):
-            res[r] = -res[r]
-        if not _solve(J, res, n, dy):
-            return LOOP_SINGULAR
-        step = 0.0
-        for m in range(n):
-            if abs(dy[m]) > step:
-                step = abs(dy[m])
-        if step < LOOP_TOL:
-            converged = True
-            break
-        for m in range(n):
-            v[a.out[a.loop_tear[t0 + m]]] += dy[m]
-        _run_records(a, b0, b1, f0, t, v, dem, mem, False, res)
-    if not converged:
-        return LOOP_DIVERGED
-    clipped = False
-    for m in range(n):
-        i = a.loop_tear[t0 + m]
-        y = v[a.out[i]]
-        dem[i] = y
-        if abs(y) > MU:
-            v[a.out[i]] = _clip(y)
-            clipped = True
-    if clipped or commit:                    # settle the body on the final (clipped) tears
-        _run_records(a, b0, b1, f0, t, v, dem, mem, commit, res2)
-    return OK
+@njit(cache=True, inline="always")
+def _lu_solve(J, j, n, piv, b):
+    """b := J[j]^-1 b, from the factors :func:`_factor` left in J (no allocation)."""
+    for c in range(n):
+        p = piv[j, c]
+        if p != c:
+            tmp = b[c]
+            b[c] = b[p]
+            b[p] = tmp
+    for c in range(n):
+        for r in range(c + 1, n):
+            b[r] -= J[j, r, c] * b[c]
+    for c in range(n - 1, -1, -1):
+        s = b[c]
+        for q in range(c + 1, n):
+            s -= J[j, c, q] * b[q]
+        b[c] = s / J[j, c, c]
 
 
 @njit(cache=True, inline="always")
@@ -288,16 +377,10 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
         elif pos > a.par[p + 4]:
             pos = a.par[p + 4]
         v[a.out[i]] = pos
-    segs = a.segments if commit else a.stage_segments    # the whole patch, or what the derivatives need
-    for g in range(segs.shape[0]):          # runs of records, and the loops between them
-        j = segs[g, 3]
-        if j < 0:
-            _run_records_inline(a, segs[g, 0], segs[g, 1], segs[g, 2], t, v, dem, mem, commit, ws[1])
-        else:
-            status = _loop(a, j, t, v, dem, mem, commit, ws)
-            if status != OK:
-                ws[4][0] = j                 # which loop failed
-                return status
+    rp = a.commit_run if commit else a.stage_run    # the whole patch, or what the derivatives need
+    status = _run_records(a, rp[0], rp[1], rp[2], t, v, dem, mem, commit, ws)
+    if status != OK:
+        return status
     for q in range(a.integ.shape[0]):
         i = a.integ[q]
         s = a.st[i]
@@ -440,12 +523,18 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
 
 
 def workspace(arrays, n_nets: int, n_states: int, n_stages: int):
-    """The kernel's scratch arrays, for one machine."""
+    """The kernel's scratch arrays, for one machine.
+
+    ``ws`` is (J, R, dy, info, piv, have): per loop its factored Jacobian,
+    pivots and whether it has one; a loop pass's residuals; the chord step;
+    and ``info[0]``, the loop that failed.
+    """
     n_blocks = arrays.op.shape[0]
     ntear = 1
+    nloop = max(1, arrays.lt0.shape[0] - 1)
     for j in range(arrays.lt0.shape[0] - 1):
         ntear = max(ntear, int(arrays.lt0[j + 1] - arrays.lt0[j]))
-    ws = (np.zeros((ntear, ntear)), np.zeros(ntear), np.zeros(ntear), np.zeros(ntear),
-          np.zeros(1, dtype=np.int64))
+    ws = (np.zeros((nloop, ntear, ntear)), np.zeros((2, ntear)), np.zeros(ntear), np.zeros(1, dtype=np.int64),
+          np.zeros((nloop, ntear), dtype=np.int64), np.zeros(nloop, dtype=np.int64))
     return (np.zeros(n_nets), np.zeros(n_blocks), np.zeros((n_stages, max(n_states, 1))),
             np.zeros(max(n_states, 1)), ws)

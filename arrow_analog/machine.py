@@ -166,7 +166,7 @@ class Machine:
         if show:
             _progress(n_steps if status == kernel.OK else n_at, n_steps, time.perf_counter() - started, end=True)
         if status in (kernel.LOOP_DIVERGED, kernel.LOOP_SINGULAR):
-            raise LoopError(self._loop_message(status, int(work[4][4][0]), float(err[0])))
+            raise LoopError(self._loop_message(status, int(work[4][3][0]), float(err[0])))
         rows = int(row[0])
         overloads = []
         for q in range(na):
@@ -200,7 +200,7 @@ class Machine:
         mem = np.zeros(len(prog.block_names))
         status = kernel.evaluate(a, t, x, v, dem, mem, modes, K[0], True, ws)
         if status != kernel.OK:
-            raise LoopError(self._loop_message(status, int(ws[4][0]), t))
+            raise LoopError(self._loop_message(status, int(ws[3][0]), t))
         self.last_derivatives = K[0][:prog.n_states].copy()
         return {n: float(v[i]) for i, n in enumerate(prog.net_names)}
 

@@ -23,17 +23,18 @@ The *patch program* ``code`` is what the kernel reads at every evaluation:
 one record per block, in the order the blocks settle, ``op | n << 8, out,
 p0, block, aux, aux2`` followed by the block's n input nets (a card's or
 resolver's shaft last; a resolver's second output in ``aux``).  The gains of
-summing inputs follow one another in ``gain``.  ``segments`` rows are
-``(pc0, pc1, pf0, -1)``, a run of records, or ``(0, 0, 0, j)``, solve loop j,
-whose body is the records ``loop_pc[j]`` = ``(pc0, pc1, pf0)`` and whose tear
-variables (the high-gain amplifiers) are ``loop_tear[lt0[j]:lt0[j+1]]``.
+summing inputs follow one another in ``gain``.  A loop's body lies between
+a LOOP_OPEN and a LOOP_CLOSE record whose ``aux`` is the loop's number j;
+its tear variables (the high-gain amplifiers) are
+``loop_tear[lt0[j]:lt0[j+1]]``.
 
-``segments`` is the whole patch, settled at each step's commit (what is
-recorded and checked for overload).  ``stage_segments``, read at the other
-stages of a Runge–Kutta step, holds only the blocks that the integrators and
-servos depend on (:func:`derivative_cone`); their records follow the whole
-program's in ``code``.  A block that feeds only a recorder trace or a
-voltmeter is not evaluated between commits, where nothing reads it.
+``commit_run`` = ``(pc0, pc1, pf0)`` is the whole patch, settled at each
+step's commit (what is recorded and checked for overload).  ``stage_run``,
+read at the other stages of a Runge–Kutta step, holds only the blocks that
+the integrators and servos depend on (:func:`derivative_cone`); its records
+follow the whole program's in ``code``.  A block that feeds only a recorder
+trace or a voltmeter is not evaluated between commits, where nothing reads
+it.
 """
 from __future__ import annotations
 
@@ -51,7 +52,7 @@ from .netlist import Patch, PatchError, Problem, signal_points
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
     "in_net", "in_gain", "par", "tab_x", "tab_y",
-    "code", "gain", "segments", "stage_segments", "loop_pc", "loop_tear", "lt0",
+    "code", "gain", "commit_run", "stage_run", "loop_tear", "lt0",
     "integ", "servos", "amps", "amp_int",
 ])
 
@@ -59,6 +60,8 @@ Arrays = namedtuple("Arrays", [
 HDR = 6
 #: "none" in ``code``, whose entries are unsigned (an unsigned index needs no wrap-around test)
 NONE = 0xFFFFFFFF
+#: the records around a loop's body in ``code`` (``aux`` = the loop's number); not element kinds
+LOOP_OPEN, LOOP_CLOSE = 254, 255
 
 OP, HOLD, IC = 0, 1, 2
 MODES = {"OP": OP, "HOLD": HOLD, "IC": IC}
@@ -212,7 +215,7 @@ def compile_patch(patch: Patch, cards=None) -> Program:
 
     # the patch program: one record per block in the order they settle;
     # stateful blocks are set from their state, not evaluated
-    code, gains, segments, loop_pc, tears, lt0, loops, order_names = [], [], [], [], [], [0], [], []
+    code, gains, tears, lt0, loops, order_names = [], [], [], [0], [], []
 
     def emit(i):
         """Append block i's record: header, input nets; its summing gains to ``gains``."""
@@ -228,39 +231,33 @@ def compile_patch(patch: Patch, cards=None) -> Program:
             gains.extend(in_gain[k0:k1])
         code.extend([op | (len(nets) << 8), int(cols["out"][i]), int(cols["p0"][i]), i, aux, aux2] + nets)
 
-    def run_of(segs):
-        """The open run of records at the end of ``segs``, opened if need be."""
-        if not segs or segs[-1][3] >= 0:
-            segs.append((len(code), len(code), len(gains), -1))
+    def emit_program(keep):
+        """The records of the blocks (and loops) ``keep`` admits, in order; returns (pc0, pc1, pf0)."""
+        pc0, pf0, j = len(code), len(gains), 0
+        for item in order:
+            if isinstance(item, tuple):
+                if keep(item[1][0]):     # a loop lies wholly in the cone or wholly outside it
+                    code.extend([LOOP_OPEN, -1, -1, -1, j, 0])
+                    for n in item[1]:
+                        emit(block_index[n])
+                    code.extend([LOOP_CLOSE, -1, -1, -1, j, 0])
+                j += 1
+            elif not g.nodes[item]["stateful"] and keep(item):
+                emit(block_index[item])
+        return (pc0, len(code), pf0)
 
     for item in order:
         if isinstance(item, tuple):
             _, names, tear_names = item
-            pc0, pf0 = len(code), len(gains)
-            for n in names:
-                emit(block_index[n])
-            loop_pc.append((pc0, len(code), pf0))
-            segments.append((0, 0, 0, len(loops)))
             tears.extend(block_index[n] for n in tear_names)
             lt0.append(len(tears))
             loops.append((names, tear_names))
             order_names.append(("loop", names, tear_names))
         elif not g.nodes[item]["stateful"]:
-            run_of(segments)
-            emit(block_index[item])
-            segments[-1] = (segments[-1][0], len(code), segments[-1][2], -1)
             order_names.append(item)
-    # the stages' program: the same order, only the blocks the derivatives need
-    cone, stage_segments, j = derivative_cone(g), [], 0
-    for item in order:
-        if isinstance(item, tuple):
-            if item[1][0] in cone:       # a loop lies wholly in the cone or wholly outside it
-                stage_segments.append((0, 0, 0, j))
-            j += 1
-        elif not g.nodes[item]["stateful"] and item in cone:
-            run_of(stage_segments)
-            emit(block_index[item])
-            stage_segments[-1] = (stage_segments[-1][0], len(code), stage_segments[-1][2], -1)
+    commit_run = emit_program(lambda name: True)
+    cone = derivative_cone(g)
+    stage_run = emit_program(lambda name: name in cone)
 
     amps = [i for i, n in enumerate(block_names) if patch.blocks[n].kind.amplifier]
     i64 = lambda xs: np.asarray(xs, dtype=np.int64)  # noqa: E731
@@ -272,9 +269,8 @@ def compile_patch(patch: Patch, cards=None) -> Program:
     arrays = Arrays(
         **{c: v for c, v in cols.items() if c not in ("shaft", "out2")},
         in_net=u32(in_net), in_gain=f64(in_gain), par=f64(par), tab_x=f64(tab_x), tab_y=f64(tab_y),
-        code=np.asarray([c if c >= 0 else NONE for c in code], dtype=np.uint32), gain=f64(gains), segments=i64(segments).reshape(-1, 4),
-        stage_segments=i64(stage_segments).reshape(-1, 4),
-        loop_pc=i64(loop_pc).reshape(-1, 3), loop_tear=i64(tears), lt0=i64(lt0),
+        code=np.asarray([c if c >= 0 else NONE for c in code], dtype=np.uint32), gain=f64(gains),
+        commit_run=i64(commit_run), stage_run=i64(stage_run), loop_tear=i64(tears), lt0=i64(lt0),
         integ=u32([i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]),
         servos=u32(servos),
         amps=u32(amps),

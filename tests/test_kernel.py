@@ -128,9 +128,9 @@ def test_stages_evaluating_only_the_derivative_cone_change_nothing():
     from arrow_analog.machine import Machine
     m = synthetic_machine()
     a = m.program.arrays
-    words = lambda segs: sum(int(s1 - s0) for s0, s1, _, _ in segs)  # noqa: E731  (records' length in code)
-    assert 0 < words(a.stage_segments) < 0.7 * words(a.segments)
-    whole = Machine(dataclasses.replace(m.program, arrays=a._replace(stage_segments=a.segments)))
+    words = lambda run: int(run[1] - run[0])  # noqa: E731  (the records' length in code)
+    assert 0 < words(a.stage_run) < 0.7 * words(a.commit_run)
+    whole = Machine(dataclasses.replace(m.program, arrays=a._replace(stage_run=a.commit_run)))
     r1, r2 = m.run(2.0, dt=1e-3), whole.run(2.0, dt=1e-3)
     assert np.array_equal(r1.data, r2.data)
     assert np.array_equal(m.last_state, whole.last_state)
