@@ -71,7 +71,7 @@ def _interp(tx, ty, s, n, u):
     """Piecewise-linear through (tx, ty)[s:s+n] at u, clamped; exact at the taps."""
     if u <= tx[s]:
         return ty[s]
-    last = s + n - 1
+    last = s + n - U1
     if u >= tx[last]:
         return ty[last]
     j = s
@@ -498,20 +498,28 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
         if n == n1:
             return OK, n
         for j in range(1, ns):
+            for s in range(nx):                  # xs = x + dt * sum_l A[j, l] K[l] (zero entries skipped)
+                xs[s] = 0.0
+            for l in range(j):
+                c = A[j, l]
+                if c != 0.0:
+                    for s in range(nx):
+                        xs[s] += c * K[l, s]
             for s in range(nx):
-                acc = 0.0
-                for l in range(j):
-                    acc += A[j, l] * K[l, s]
-                xs[s] = x[s] + dt * acc
+                xs[s] = x[s] + dt * xs[s]
             status = evaluate(a, t + C[j] * dt, xs, v, dem, mem, mode, K[j], False, ws)
             if status != OK:
                 err[0] = t
                 return status, n
+        for s in range(nx):                      # x += dt * sum_j B[j] K[j]
+            xs[s] = 0.0
+        for j in range(ns):
+            c = B[j]
+            if c != 0.0:
+                for s in range(nx):
+                    xs[s] += c * K[j, s]
         for s in range(nx):
-            acc = 0.0
-            for j in range(ns):
-                acc += B[j] * K[j, s]
-            x[s] = x[s] + dt * acc
+            x[s] = x[s] + dt * xs[s]
         for q in range(a.integ.shape[0]):
             s = a.st[a.integ[q]]
             xraw[s] = x[s]

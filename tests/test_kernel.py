@@ -39,11 +39,12 @@ def test_convergence_order_over_step_sizes(example, method, order, dts):
 def test_interp_exact_at_taps_clamped_outside():
     tx = np.array([0.0, 0.3, 0.7, 1.0])
     ty = np.array([0.1, -0.37, 0.9, 0.11])
+    s, n = np.uint32(0), np.uint32(4)     # a table's start and length, as the patch program holds them
     for x, y in zip(tx, ty):
-        assert _interp(tx, ty, 0, 4, x) == y
-    assert _interp(tx, ty, 0, 4, -5.0) == 0.1 and _interp(tx, ty, 0, 4, 5.0) == 0.11
+        assert _interp(tx, ty, s, n, x) == y
+    assert _interp(tx, ty, s, n, -5.0) == 0.1 and _interp(tx, ty, s, n, 5.0) == 0.11
     u = np.linspace(-0.2, 1.2, 57)
-    np.testing.assert_allclose([_interp(tx, ty, 0, 4, x) for x in u], np.interp(u, tx, ty), atol=1e-15)
+    np.testing.assert_allclose([_interp(tx, ty, s, n, x) for x in u], np.interp(u, tx, ty), atol=1e-15)
 
 
 def test_summer_inverts_and_clips_at_machine_unit():
