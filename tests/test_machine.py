@@ -32,6 +32,39 @@ def test_division_by_high_gain_loop(example):
     assert not rec.overloads
 
 
+def test_division_loop_follows_a_step_in_its_gain():
+    """y steps 20 -> 90 V: the loop's old Jacobian is 4.5 times off, so it is found afresh, and z is exact at once."""
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: P1, kind: pot, in: +ref, k: 0.15, out: x}
+  - {name: Y, kind: input, signal: {step: {t: 0.5, v0: 20, v: 90}}, out: y}
+  - {name: M1, kind: multiplier, x: y, y: z, out: yz}
+  - {name: HG1, kind: highgain, in: {x: 1, yz: 1}, out: z}
+""")
+    rec = m.run(1.0, dt=1e-2)
+    G = 1e7
+    y = np.where(rec.t >= 0.5 - 1e-9, 90.0, 20.0)
+    np.testing.assert_allclose(rec.volts("z"), -G * 15 / (1 + G * y / 100), rtol=0, atol=1e-8)
+
+
+def test_loop_of_two_high_gain_amplifiers_solves_its_linear_system():
+    """Two coupled tears (the Jacobian needs a row swap): z = -(N + I/G)^-1 x at every step."""
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: X1, kind: input, signal: {ramp: {t0: 0, t1: 1, v0: 10, v1: 50}}, out: x1}
+  - {name: P2, kind: pot, in: +ref, k: 0.05, out: x2}
+  - {name: HG1, kind: highgain, in: {x1: 1, z1: 0.2, z2: 1}, out: z1}
+  - {name: HG2, kind: highgain, in: {x2: 1, z1: 1, z2: 0.3}, out: z2}
+""")
+    rec = m.run(1.0, dt=1e-2)
+    N = np.array([[0.2, 1.0], [1.0, 0.3]]) + np.eye(2) / 1e7
+    x = np.stack([10 + 40 * np.clip(rec.t, 0, 1), np.full_like(rec.t, 5.0)])
+    z = -np.linalg.solve(N, x)
+    np.testing.assert_allclose(rec.volts("z1"), z[0], rtol=0, atol=1e-8)
+    np.testing.assert_allclose(rec.volts("z2"), z[1], rtol=0, atol=1e-8)
+    assert m.program.loops == [(["HG1", "HG2"], ["HG1", "HG2"])]
+
+
 def test_card_swept_by_ramp_exact_at_taps_linear_between(example):
     m = example("card_sweep")
     rec = m.run(10.0, dt=1e-3)
