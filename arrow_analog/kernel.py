@@ -89,16 +89,16 @@ def _wsum(a, i, v):
 
 
 @njit(cache=True, inline="always")
-def _perturb(a, k, v):
-    """Raise tear ``a.loop_tear[k]`` by LOOP_FD for a Jacobian column; returns its value before."""
-    o = a.out[a.loop_tear[k]]
+def _perturb(out, loop_tear, k, v):
+    """Raise tear ``loop_tear[k]`` by LOOP_FD for a Jacobian column; returns its value before."""
+    o = out[loop_tear[k]]
     y = v[o]
     v[o] = y + LOOP_FD
     return y
 
 
 @njit(cache=True, inline="always")
-def _chord_step(a, j, n, ws):
+def _chord_step(j, n, ws):
     """dy = -J^-1 R[0] for loop j (its last factored Jacobian); returns max |dy|."""
     J, R, dy, piv = ws[0], ws[1], ws[2], ws[4]
     for r in range(n):
@@ -112,13 +112,15 @@ def _chord_step(a, j, n, ws):
 
 
 @njit(cache=True, inline="always")
-def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
-    """Run the patch program ``a.code[pc:pc1]`` at time t, writing output nets in v. Returns a status.
+def _run_records(code, gain, par, tab_x, tab_y, out_net, lt0, loop_tear, pc, pc1, pf, t, v, dem, mem, commit, ws):
+    """Run the patch program ``code[pc:pc1]`` at time t, writing output nets in v. Returns a status.
 
     Each record is ``op | n << 8, out, p0, block, aux, aux2`` and then its n
-    input nets; the gains of summing inputs follow in ``a.gain`` from ``pf`` on.  The
+    input nets; the gains of summing inputs follow in ``gain`` from ``pf`` on.  The
     records lie in the order the blocks settle, so the kernel reads them
-    straight through.
+    straight through.  It takes the program's arrays one by one, not as the
+    :class:`~arrow_analog.program.Arrays` tuple: each array passed costs a
+    reference count at every evaluation, so it is given only those it reads.
 
     A loop lies between a LOOP_OPEN and a LOOP_CLOSE record (``aux`` = the
     loop's number j).  Each pass of its body leaves the high-gain
@@ -132,11 +134,6 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
     pass settles the body with it.  The loop's state lives in locals here, so
     that solving a loop makes no call.
     """
-    code = a.code
-    par = a.par
-    gain = a.gain
-    tab_x = a.tab_x
-    tab_y = a.tab_y
     J, R, dy, info, piv, have = ws
     cm = commit                 # the commit flag of the records being run
     slot = 0                    # which row of R a pass's residuals go to
@@ -254,8 +251,8 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
             cm = False
         elif op == LOOP_CLOSE:
             r = 0
-            t0 = a.lt0[j]
-            nt = a.lt0[j + 1] - t0
+            t0 = lt0[j]
+            nt = lt0[j + 1] - t0
             again = True
             if phase == FINAL:
                 again = False
@@ -264,10 +261,10 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
                 if phase == FD:                  # column col of the Jacobian
                     for z in range(nt):
                         J[j, z, col] = (R[1, z] - R[0, z]) / LOOP_FD
-                    v[a.out[a.loop_tear[t0 + col]]] = yp
+                    v[out_net[loop_tear[t0 + col]]] = yp
                     col += 1
                     if col < nt:
-                        yp = _perturb(a, t0 + col, v)
+                        yp = _perturb(out_net, loop_tear, t0 + col, v)
                         chord = False
                     else:
                         if not _factor(J, j, nt, piv):
@@ -282,17 +279,17 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
                 elif have[j] == 0:               # BASE, and no Jacobian yet
                     phase = FD
                     col = 0
-                    yp = _perturb(a, t0, v)
+                    yp = _perturb(out_net, loop_tear, t0, v)
                     chord = False
                 if chord:
-                    if _chord_step(a, j, nt, ws) < LOOP_TOL:
+                    if _chord_step(j, nt, ws) < LOOP_TOL:
                         clipped = False
                         for z in range(nt):
-                            b = a.loop_tear[t0 + z]
-                            y = v[a.out[b]]
+                            b = loop_tear[t0 + z]
+                            y = v[out_net[b]]
                             dem[b] = y
                             if abs(y) > MU:
-                                v[a.out[b]] = _clip(y)
+                                v[out_net[b]] = _clip(y)
                                 clipped = True
                         if clipped or stale or commit:
                             phase = FINAL        # settle the body on the final (clipped) tears
@@ -304,10 +301,10 @@ def _run_records(a, pc, pc1, pf, t, v, dem, mem, commit, ws):
                     elif not fresh and it == LOOP_CHORD:   # an old Jacobian, slow: find it afresh
                         phase = FD
                         col = 0
-                        yp = _perturb(a, t0, v)
+                        yp = _perturb(out_net, loop_tear, t0, v)
                     else:
                         for z in range(nt):
-                            v[a.out[a.loop_tear[t0 + z]]] += dy[z]
+                            v[out_net[loop_tear[t0 + z]]] += dy[z]
                         phase = ITER
             if again:
                 pc = body_pc
@@ -378,7 +375,8 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
             pos = a.par[p + 4]
         v[a.out[i]] = pos
     rp = a.commit_run if commit else a.stage_run    # the whole patch, or what the derivatives need
-    status = _run_records(a, rp[0], rp[1], rp[2], t, v, dem, mem, commit, ws)
+    status = _run_records(a.code, a.gain, a.par, a.tab_x, a.tab_y, a.out, a.lt0, a.loop_tear,
+                          rp[0], rp[1], rp[2], t, v, dem, mem, commit, ws)
     if status != OK:
         return status
     for q in range(a.integ.shape[0]):
@@ -416,63 +414,6 @@ def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
     return OK
 
 
-@njit(cache=True, inline="always")
-def _commit(a, n, t, x, xraw, v, dem, mem, mode, k1, ws, ev_n, ev_s, ev_mode, ev, ic,
-            ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row):
-    """The first stage of step n: events, IC resets, evaluation, overload latch, recording."""
-    while ev[0] < ev_n.shape[0] and ev_n[ev[0]] <= n:
-        e = ev[0]
-        if ev_s[e] < 0:
-            for s in range(mode.shape[0]):
-                mode[s] = ev_mode[e]
-        else:
-            mode[ev_s[e]] = ev_mode[e]
-        ev[0] += 1
-    for q in range(a.integ.shape[0]):
-        i = a.integ[q]
-        s = a.st[i]
-        if mode[s] == MODE_IC:
-            x[s] = ic[s]
-            xraw[s] = ic[s]
-    status = evaluate(a, t, x, v, dem, mem, mode, k1, True, ws)
-    if status != OK:
-        return status, False
-    for q in range(a.integ.shape[0]):
-        i = a.integ[q]
-        s = a.st[i]
-        # an integrator is overloaded while the limit holds it against its input
-        # (or the last step carried it past the limit): its demand is then > MU
-        d = abs(xraw[s])
-        if d <= MU and mode[s] == MODE_OP and abs(x[s]) >= MU:
-            r = -_wsum(a, i, v)
-            if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
-                d = MU + 1e-9
-        dem[i] = d
-        if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
-            x[s] = ic[s]                     # relay-controlled reset: takes effect for this step
-    fresh = False
-    for q in range(a.amps.shape[0]):
-        i = a.amps[q]
-        d = abs(dem[i])
-        if d > MU:
-            if ov_first[q] < 0.0:
-                ov_first[q] = t
-                fresh = True
-            if a.amp_int[q] == 1 and d < MU + 1e-6:
-                d = MU                       # held at the limit: its peak is the limit
-            if d > ov_peak[q]:
-                ov_peak[q] = d
-            ov_steps[q] += 1
-    if n % every == 0:
-        r = row[0]
-        if r < rec_t.shape[0]:
-            rec_t[r] = t
-            for c in range(rec_idx.shape[0]):
-                rec[r, c] = v[rec_idx[c]]
-            row[0] = r + 1
-    return OK, fresh
-
-
 @njit(cache=True)
 def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, ev_mode, ev,
         every, rec_idx, rec_t, rec, row, ov_first, ov_peak, ov_steps, halt, work, err):
@@ -488,11 +429,60 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
         if n == n1 and not final:
             return OK, n
         t = t0 + n * dt
-        status, fresh = _commit(a, n, t, x, xraw, v, dem, mem, mode, K[0], ws, ev_n, ev_s, ev_mode,
-                                ev, ic, ov_first, ov_peak, ov_steps, every, rec_idx, rec_t, rec, row)
+        # the commit, the step's first stage: mode switches due, IC resets, the whole
+        # patch settled, overloads latched, a row recorded.  (Written out here, not
+        # called: an inlined call takes a reference to every array it is given.)
+        while ev[0] < ev_n.shape[0] and ev_n[ev[0]] <= n:
+            e = ev[0]
+            if ev_s[e] < 0:
+                for s in range(mode.shape[0]):
+                    mode[s] = ev_mode[e]
+            else:
+                mode[ev_s[e]] = ev_mode[e]
+            ev[0] += 1
+        for q in range(a.integ.shape[0]):
+            i = a.integ[q]
+            s = a.st[i]
+            if mode[s] == MODE_IC:
+                x[s] = ic[s]
+                xraw[s] = ic[s]
+        status = evaluate(a, t, x, v, dem, mem, mode, K[0], True, ws)
         if status != OK:
             err[0] = t
             return status, n
+        for q in range(a.integ.shape[0]):
+            i = a.integ[q]
+            s = a.st[i]
+            # an integrator is overloaded while the limit holds it against its input
+            # (or the last step carried it past the limit): its demand is then > MU
+            d = abs(xraw[s])
+            if d <= MU and mode[s] == MODE_OP and abs(x[s]) >= MU:
+                r = -_wsum(a, i, v)
+                if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
+                    d = MU + 1e-9
+            dem[i] = d
+            if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
+                x[s] = ic[s]                     # relay-controlled reset: takes effect for this step
+        fresh = False
+        for q in range(a.amps.shape[0]):
+            i = a.amps[q]
+            d = abs(dem[i])
+            if d > MU:
+                if ov_first[q] < 0.0:
+                    ov_first[q] = t
+                    fresh = True
+                if a.amp_int[q] == 1 and d < MU + 1e-6:
+                    d = MU                       # held at the limit: its peak is the limit
+                if d > ov_peak[q]:
+                    ov_peak[q] = d
+                ov_steps[q] += 1
+        if n % every == 0:
+            w = row[0]
+            if w < rec_t.shape[0]:
+                rec_t[w] = t
+                for k in range(rec_idx.shape[0]):
+                    rec[w, k] = v[rec_idx[k]]
+                row[0] = w + 1
         if halt and fresh:
             return HALTED, n
         if n == n1:
