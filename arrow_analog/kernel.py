@@ -3,15 +3,25 @@
 One evaluation settles every net at an instant: stateful outputs from the
 state, then the patch program's records in settling order (a loop's body
 run again and again by its closing record until its high-gain amplifiers
-are solved), then the derivatives of the integrators and servos.  The
-records interpreter is inlined into the evaluation and the evaluation into
-the step loop, so a step makes no calls.  :func:`run` steps it with an
-explicit Runge–Kutta tableau (``A``, ``b``, ``c``); the first stage of each
-step is also the step's *commit*: it settles the whole patch and is what is
-recorded, what latches overloads and what advances relays with hysteresis.
-The other stages settle only what the derivatives need.  Compiled with
-``cache=True`` and without fastmath, so that :mod:`arrow_analog.oracle` (the
-same functions run as plain Python) gives bit-identical results.
+are solved), then the derivatives of the integrators and servos.
+:func:`run` steps it with an explicit Runge–Kutta tableau (``A``, ``b``,
+``c``), one evaluation per stage; the first stage of each step is also the
+step's *commit*: it settles the whole patch and is what is recorded, what
+latches overloads and what advances relays with hysteresis.  The other
+stages settle only what the derivatives need.
+
+What a step costs is mostly what it reads, plus one thing that does not
+show in the source: numba takes an atomic reference count on every array
+passed to a call, inlined or not, each time the call is made (with
+``NUMBA_DEBUG_NRT=1`` they can be counted; about 90 a step remain on the
+benchmark patch).  So the hot path passes few arrays: the evaluation is
+written once in :func:`run`'s stage loop, not called; the records
+interpreter (inlined there) is given only the arrays it reads; and a loop is
+solved inside the interpreter rather than by a call per pass.
+
+Compiled with ``cache=True`` and without fastmath, so that
+:mod:`arrow_analog.oracle` (the same functions run as plain Python) gives
+bit-identical results.
 
 Status codes returned by :func:`run`: ``OK``, ``HALTED`` (first overload, when
 asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the workspace's ``info[0]``
@@ -359,68 +369,23 @@ def _lu_solve(J, j, n, piv, b):
         b[c] = s / J[j, c, c]
 
 
-@njit(cache=True, inline="always")
-def evaluate(a, t, x, v, dem, mem, mode, dx, commit, ws):
-    """Settle every net at (t, x) and write the state derivatives in dx. Returns a status."""
-    for q in range(a.integ.shape[0]):
-        i = a.integ[q]
-        v[a.out[i]] = _clip(x[a.st[i]])
-    for q in range(a.servos.shape[0]):
-        i = a.servos[q]
-        pos = x[a.st[i]]
-        p = a.p0[i]
-        if pos < a.par[p + 3]:
-            pos = a.par[p + 3]
-        elif pos > a.par[p + 4]:
-            pos = a.par[p + 4]
-        v[a.out[i]] = pos
-    rp = a.commit_run if commit else a.stage_run    # the whole patch, or what the derivatives need
-    status = _run_records(a.code, a.gain, a.par, a.tab_x, a.tab_y, a.out, a.lt0, a.loop_tear,
-                          rp[0], rp[1], rp[2], t, v, dem, mem, commit, ws)
-    if status != OK:
-        return status
-    for q in range(a.integ.shape[0]):
-        i = a.integ[q]
-        s = a.st[i]
-        m = mode[s]
-        if a.aux[i] >= 0 and v[a.aux[i]] > 0.0:
-            m = a.aux2[i]
-        if m != MODE_OP:
-            dx[s] = 0.0
-            continue
-        r = -_wsum(a, i, v)
-        if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
-            r = 0.0                          # at the limit: no wind-up
-        dx[s] = r
-    for q in range(a.servos.shape[0]):
-        i = a.servos[q]
-        s = a.st[i]
-        p = a.p0[i]
-        wn = a.par[p]
-        cmd = _servo_command(a, i, v)
-        lo = a.par[p + 3]
-        hi = a.par[p + 4]
-        rate = x[s + 1]
-        lim = a.par[p + 2]
-        if lim > 0.0:
-            if rate > lim:
-                rate = lim
-            elif rate < -lim:
-                rate = -lim
-        if (x[s] >= hi and rate > 0.0) or (x[s] <= lo and rate < 0.0):
-            rate = 0.0
-        dx[s] = rate
-        dx[s + 1] = wn * wn * (cmd - x[s]) - 2.0 * a.par[p + 1] * wn * x[s + 1]
-    return OK
-
-
 @njit(cache=True)
 def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, ev_mode, ev,
         every, rec_idx, rec_t, rec, row, ov_first, ov_peak, ov_steps, halt, work, err):
     """Advance steps n0 .. n1 (and commit step n1 too when ``final``). Returns (status, last n).
 
+    Each stage j of a step is one *evaluation*: it settles every net at
+    (t + C[j] dt, state) and writes the state derivatives in K[j]: stateful
+    outputs from the state, the patch program's records, the integrators'
+    and servos' derivatives.  Stage 0 is the commit (mode switches due and IC
+    resets before it; overload latch and recording after it).  The
+    evaluation is written once, here, not called: a call would take a
+    reference to each of its arrays at every stage.
+
     ``work`` is (v, dem, K, xs, ws); every array is updated in place so that a
-    run may be split into chunks with bit-identical results.
+    run may be split into chunks with bit-identical results.  A run of
+    n0 = n1 = 0 with ``final`` is one commit: :meth:`Machine.settle` uses it
+    (with ``ic`` equal to the state, so that IC mode holds the state).
     """
     v, dem, K, xs, ws = work
     ns = B.shape[0]
@@ -429,78 +394,126 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
         if n == n1 and not final:
             return OK, n
         t = t0 + n * dt
-        # the commit, the step's first stage: mode switches due, IC resets, the whole
-        # patch settled, overloads latched, a row recorded.  (Written out here, not
-        # called: an inlined call takes a reference to every array it is given.)
-        while ev[0] < ev_n.shape[0] and ev_n[ev[0]] <= n:
-            e = ev[0]
-            if ev_s[e] < 0:
-                for s in range(mode.shape[0]):
-                    mode[s] = ev_mode[e]
-            else:
-                mode[ev_s[e]] = ev_mode[e]
-            ev[0] += 1
-        for q in range(a.integ.shape[0]):
-            i = a.integ[q]
-            s = a.st[i]
-            if mode[s] == MODE_IC:
-                x[s] = ic[s]
-                xraw[s] = ic[s]
-        status = evaluate(a, t, x, v, dem, mem, mode, K[0], True, ws)
-        if status != OK:
-            err[0] = t
-            return status, n
-        for q in range(a.integ.shape[0]):
-            i = a.integ[q]
-            s = a.st[i]
-            # an integrator is overloaded while the limit holds it against its input
-            # (or the last step carried it past the limit): its demand is then > MU
-            d = abs(xraw[s])
-            if d <= MU and mode[s] == MODE_OP and abs(x[s]) >= MU:
-                r = -_wsum(a, i, v)
-                if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
-                    d = MU + 1e-9
-            dem[i] = d
-            if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
-                x[s] = ic[s]                     # relay-controlled reset: takes effect for this step
-        fresh = False
-        for q in range(a.amps.shape[0]):
-            i = a.amps[q]
-            d = abs(dem[i])
-            if d > MU:
-                if ov_first[q] < 0.0:
-                    ov_first[q] = t
-                    fresh = True
-                if a.amp_int[q] == 1 and d < MU + 1e-6:
-                    d = MU                       # held at the limit: its peak is the limit
-                if d > ov_peak[q]:
-                    ov_peak[q] = d
-                ov_steps[q] += 1
-        if n % every == 0:
-            w = row[0]
-            if w < rec_t.shape[0]:
-                rec_t[w] = t
-                for k in range(rec_idx.shape[0]):
-                    rec[w, k] = v[rec_idx[k]]
-                row[0] = w + 1
-        if halt and fresh:
-            return HALTED, n
-        if n == n1:
-            return OK, n
-        for j in range(1, ns):
-            for s in range(nx):                  # xs = x + dt * sum_l A[j, l] K[l] (zero entries skipped)
-                xs[s] = 0.0
-            for l in range(j):
-                c = A[j, l]
-                if c != 0.0:
-                    for s in range(nx):
-                        xs[s] += c * K[l, s]
-            for s in range(nx):
-                xs[s] = x[s] + dt * xs[s]
-            status = evaluate(a, t + C[j] * dt, xs, v, dem, mem, mode, K[j], False, ws)
+        for j in range(ns):
+            commit = j == 0
+            if commit:                           # mode switches due, IC resets
+                while ev[0] < ev_n.shape[0] and ev_n[ev[0]] <= n:
+                    e = ev[0]
+                    if ev_s[e] < 0:
+                        for s in range(mode.shape[0]):
+                            mode[s] = ev_mode[e]
+                    else:
+                        mode[ev_s[e]] = ev_mode[e]
+                    ev[0] += 1
+                for q in range(a.integ.shape[0]):
+                    i = a.integ[q]
+                    s = a.st[i]
+                    if mode[s] == MODE_IC:
+                        x[s] = ic[s]
+                        xraw[s] = ic[s]
+                for s in range(nx):
+                    xs[s] = x[s]
+            else:                                # xs = x + dt * sum_l A[j, l] K[l] (zero entries skipped)
+                for s in range(nx):
+                    xs[s] = 0.0
+                for l in range(j):
+                    c = A[j, l]
+                    if c != 0.0:
+                        for s in range(nx):
+                            xs[s] += c * K[l, s]
+                for s in range(nx):
+                    xs[s] = x[s] + dt * xs[s]
+            # -- the evaluation at (t + C[j] dt, xs) --
+            for q in range(a.integ.shape[0]):
+                i = a.integ[q]
+                v[a.out[i]] = _clip(xs[a.st[i]])
+            for q in range(a.servos.shape[0]):
+                i = a.servos[q]
+                pos = xs[a.st[i]]
+                p = a.p0[i]
+                if pos < a.par[p + 3]:
+                    pos = a.par[p + 3]
+                elif pos > a.par[p + 4]:
+                    pos = a.par[p + 4]
+                v[a.out[i]] = pos
+            rp = a.commit_run if commit else a.stage_run    # the whole patch, or what the derivatives need
+            status = _run_records(a.code, a.gain, a.par, a.tab_x, a.tab_y, a.out, a.lt0, a.loop_tear,
+                                  rp[0], rp[1], rp[2], t + C[j] * dt, v, dem, mem, commit, ws)
             if status != OK:
                 err[0] = t
                 return status, n
+            for q in range(a.integ.shape[0]):
+                i = a.integ[q]
+                s = a.st[i]
+                m = mode[s]
+                if a.aux[i] >= 0 and v[a.aux[i]] > 0.0:
+                    m = a.aux2[i]
+                if m != MODE_OP:
+                    K[j, s] = 0.0
+                    continue
+                r = -_wsum(a, i, v)
+                if (xs[s] >= MU and r > 0.0) or (xs[s] <= -MU and r < 0.0):
+                    r = 0.0                      # at the limit: no wind-up
+                K[j, s] = r
+            for q in range(a.servos.shape[0]):
+                i = a.servos[q]
+                s = a.st[i]
+                p = a.p0[i]
+                wn = a.par[p]
+                cmd = _servo_command(a, i, v)
+                lo = a.par[p + 3]
+                hi = a.par[p + 4]
+                rate = xs[s + 1]
+                lim = a.par[p + 2]
+                if lim > 0.0:
+                    if rate > lim:
+                        rate = lim
+                    elif rate < -lim:
+                        rate = -lim
+                if (xs[s] >= hi and rate > 0.0) or (xs[s] <= lo and rate < 0.0):
+                    rate = 0.0
+                K[j, s] = rate
+                K[j, s + 1] = wn * wn * (cmd - xs[s]) - 2.0 * a.par[p + 1] * wn * xs[s + 1]
+            if not commit:
+                continue
+            # -- the commit's overload latch and recording --
+            for q in range(a.integ.shape[0]):
+                i = a.integ[q]
+                s = a.st[i]
+                # an integrator is overloaded while the limit holds it against its input
+                # (or the last step carried it past the limit): its demand is then > MU
+                d = abs(xraw[s])
+                if d <= MU and mode[s] == MODE_OP and abs(x[s]) >= MU:
+                    r = -_wsum(a, i, v)
+                    if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
+                        d = MU + 1e-9
+                dem[i] = d
+                if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
+                    x[s] = ic[s]                 # relay-controlled reset: takes effect for this step
+            fresh = False
+            for q in range(a.amps.shape[0]):
+                i = a.amps[q]
+                d = abs(dem[i])
+                if d > MU:
+                    if ov_first[q] < 0.0:
+                        ov_first[q] = t
+                        fresh = True
+                    if a.amp_int[q] == 1 and d < MU + 1e-6:
+                        d = MU                   # held at the limit: its peak is the limit
+                    if d > ov_peak[q]:
+                        ov_peak[q] = d
+                    ov_steps[q] += 1
+            if n % every == 0:
+                w = row[0]
+                if w < rec_t.shape[0]:
+                    rec_t[w] = t
+                    for k in range(rec_idx.shape[0]):
+                        rec[w, k] = v[rec_idx[k]]
+                    row[0] = w + 1
+            if halt and fresh:
+                return HALTED, n
+            if n == n1:
+                return OK, n
         for s in range(nx):                      # x += dt * sum_j B[j] K[j]
             xs[s] = 0.0
         for j in range(ns):

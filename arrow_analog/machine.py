@@ -192,13 +192,20 @@ class Machine:
             self.set(k, val, par)
         a = prog.arrays._replace(par=par)
         x = prog.initial_state(par) if x is None else np.asarray(x, dtype=float).copy()
-        work = kernel.workspace(a, len(prog.net_names), prog.n_states, 1)
-        v, dem, K, _xs, ws = work
+        tab = _method("euler")
+        work = kernel.workspace(a, len(prog.net_names), prog.n_states, tab.stages)
+        v, _dem, K, _xs, ws = work
         for net, volts in E.BUILTIN_NETS.items():
             v[prog.net_index[net]] = volts
         modes = np.full(max(prog.n_states, 0), MODES[mode], dtype=np.int64)
         mem = np.zeros(len(prog.block_names))
-        status = kernel.evaluate(a, t, x, v, dem, mem, modes, K[0], True, ws)
+        na = len(a.amps)
+        none = np.zeros(0, dtype=np.int64)
+        # one commit (a run of no steps), with the state as the ICs so that IC mode holds it
+        status, _n = kernel.run(a, x, x.copy(), modes, mem, x.copy(), 0, 0, True, t, 1.0, tab.A, tab.b, tab.c,
+                                none, none, none, np.zeros(1, dtype=np.int64), 1, none, np.zeros(1), np.zeros((1, 0)),
+                                np.zeros(1, dtype=np.int64), np.full(na, -1.0), np.zeros(na), np.zeros(na, dtype=np.int64),
+                                False, work, np.zeros(1))
         if status != kernel.OK:
             raise LoopError(self._loop_message(status, int(ws[3][0]), t))
         self.last_derivatives = K[0][:prog.n_states].copy()

@@ -29,7 +29,6 @@ def _pure_namespace(module) -> dict:
     return ns
 
 
-#: the kernel's functions as plain Python (``pure.run``, ``pure.evaluate``, ...)
+#: the kernel's functions as plain Python (``pure.run``, ``pure._run_records``, ...)
 pure = types.SimpleNamespace(**{k: v for k, v in _pure_namespace(_kernel).items() if callable(v)})
 run = pure.run
-evaluate = pure.evaluate
