@@ -40,7 +40,7 @@ from .program import HDR, LOOP_CLOSE, LOOP_OPEN, NONE
 
 OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
 MU = MACHINE_UNIT
-LOOP_TOL = 1e-9       # V: a loop is solved when the Newton step is below this
+LOOP_TOL = 1e-9       # V: a loop is solved when the chord step is below this
 LOOP_MAXIT = 50
 LOOP_CHORD = 3        # chord iterations on a loop's last Jacobian before it is found afresh
 BASE, FD, ITER, FINAL = 0, 1, 2, 3    # what the last pass of a loop's body was
