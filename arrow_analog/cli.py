@@ -8,6 +8,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_PATCH = ROOT / "examples" / "arrow_elevator_doublet.yaml"
 DEFAULT_T_END = 10.0
+DEFAULT_DT = 1e-3
 
 
 def _parse_set(items):
@@ -92,14 +93,25 @@ def _fly(args, path, default_job) -> int:
     from .recording import free_name
     from .scenario import ScenarioError, fly, load_scenario
 
+    if args.modes:
+        return _fail("arrow-analog: --modes does not apply to a scenario, which starts in OP from its trim")
     try:
         sc = load_scenario(path)
         if args.t_end_given:
             sc.t_end = args.t_end
+        if args.dt_given:
+            sc.dt = args.dt
+        if args.every != 1:
+            sc.every = args.every
+        if args.nets:
+            sc.record = [n.strip() for n in args.nets.split(",")]
         ref = Reference()
-        flight = fly(sc, ref, progress=True if args.progress else None)
+        flight = fly(sc, ref, progress=True if args.progress else None, method=args.method,
+                     set=_parse_set(args.set), halt_on_overload=args.halt_on_overload)
     except (ScenarioError, NoTrim, LoopError) as e:
         return _fail(f"arrow-analog: {e}")
+    except (KeyError, ValueError) as e:
+        return _fail(f"arrow-analog: {e.args[0] if e.args else e}")
     except PatchError as e:
         return _fail(f"{sc.patch}: the patch has {len(e.problems)} problem(s):\n{e}")
     m, rec, tr = flight.machine, flight.recording, flight.trim
@@ -261,7 +273,7 @@ def main(argv=None) -> int:
     r = sub.add_parser("run", help="run a patch: overload report, recording, strip chart")
     r.add_argument("patch", nargs="?", help=f"patch file or folder of sheets (default: {DEFAULT_PATCH.relative_to(ROOT)})")
     r.add_argument("--t-end", type=float, default=None, help="run length, s (default 10; a scenario's own)")
-    r.add_argument("--dt", type=float, default=1e-3, help="step, s (default 0.001)")
+    r.add_argument("--dt", type=float, default=None, help="step, s (default 0.001; a scenario's own)")
     r.add_argument("--method", default="rk4", help="rk4 (default), heun, midpoint or euler")
     r.add_argument("--every", type=int, default=1, help="record every n-th step")
     r.add_argument("--set", action="append", metavar="NAME=VALUE", help="set BLOCK.PARAM for this run")
@@ -318,6 +330,9 @@ def main(argv=None) -> int:
         args.t_end_given = args.t_end is not None
         if args.t_end is None:
             args.t_end = DEFAULT_T_END
+        args.dt_given = args.dt is not None
+        if args.dt is None:
+            args.dt = DEFAULT_DT
     if args.cmd is None:
         p.print_help()
         return 2

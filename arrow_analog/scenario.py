@@ -144,8 +144,12 @@ def build_machine(patch, inputs: dict):
     return Machine(compile_patch(p))
 
 
-def fly(sc: Scenario, ref=None, progress=None) -> Flight:
-    """Trim the reference at the scenario's condition, set the patch there, and run it."""
+def fly(sc: Scenario, ref=None, progress=None, method: str = "rk4", set: dict | None = None,
+        halt_on_overload: bool = False) -> Flight:
+    """Trim the reference at the scenario's condition, set the patch there, and run it.
+
+    ``set`` (``{"BLOCK.PARAM": value}``) is applied on top of the trim's machine settings.
+    """
     from .flight.arrow import settings
     from .flight.reference import Reference
     from .flight.trim import trim
@@ -157,5 +161,7 @@ def fly(sc: Scenario, ref=None, progress=None) -> Flight:
     for name, value in sc.ics.items():
         x0[STATE.index(name)] = value
     st = settings(m, x0, tr.controls)
-    rec = m.run(sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, set=st, progress=progress)
+    st.update(set or {})
+    rec = m.run(sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, set=st, progress=progress,
+                method=method, halt_on_overload=halt_on_overload)
     return Flight(sc, m, rec, tr, st, x0)

@@ -96,3 +96,21 @@ def test_trim_and_modes_commands(capsys):
     assert "short period" in text and "phugoid" in text
     assert main(["trim", "--mach", "2.4", "--alt", "75000"]) == 1
     assert "thrust" in capsys.readouterr().err
+
+
+def test_scenario_run_takes_dt_method_set_and_nets(tmp_path, capsys):
+    sc = str(ROOT / "examples" / "arrow_elevator_doublet.yaml")
+    out = tmp_path / "f.csv"
+    assert main(["run", sc, "--t-end", "2", "--dt", "0.002", "--method", "heun", "--nets", "2q,h/800",
+                 "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "heun at dt = 0.002 s for 2 s" in text
+    rows = out.read_text().splitlines()
+    assert rows[0] == "t,2q,h/800" and len(rows) == 2 + 1001
+    # --set goes on top of the trim's settings, and the settings printed are those flown
+    assert main(["run", sc, "--t-end", "2", "--set", "DE.offset=2", "--nets", "2q", "--out", str(tmp_path / "g.csv")]) == 0
+    assert "DE.offset = 2.0000 V" in capsys.readouterr().out
+    assert main(["run", sc, "--modes", "0:IC"]) == 1
+    assert "--modes does not apply" in capsys.readouterr().err
+    assert main(["run", sc, "--t-end", "1", "--set", "NOPE.k=1"]) == 1
+    assert "no block 'NOPE'" in capsys.readouterr().err
