@@ -43,8 +43,8 @@ MU = MACHINE_UNIT
 LOOP_TOL = 1e-9       # V: a loop is solved when the chord step is below this
 LOOP_MAXIT = 50
 LOOP_CHORD = 3        # chord iterations on a loop's last Jacobian before it is found afresh
-BASE, FD, ITER, FINAL = 0, 1, 2, 3    # what the last pass of a loop's body was
 LOOP_FD = 1e-3        # V: finite-difference step for the loop Jacobian
+BASE, FD, ITER, FINAL = 0, 1, 2, 3    # what the last pass of a loop's body was
 MODE_OP, MODE_HOLD, MODE_IC = 0, 1, 2
 DEG = math.pi / 180.0
 # unsigned offsets into the patch program (so that its indices stay unsigned)
