@@ -88,13 +88,9 @@ def _time(fn, repeat):
 
 def arrow_steps_per_s(scenario, repeat) -> float:
     """RK4 steps per second of the Arrow patch flying a scenario from its trim."""
-    from .flight.arrow import settings
-    from .flight.trim import trim
-    from .scenario import build_machine, load_scenario
+    from .scenario import load_scenario, set_up
     sc = load_scenario(scenario)
-    tr = trim(sc.mach, sc.alt)
-    m = build_machine(sc.patch, sc.inputs)
-    st = settings(m, tr.state, tr.controls)
+    m, _trim, st, _x0 = set_up(sc)
     n = int(round(sc.t_end / sc.dt))
     med, lo, hi = _time(lambda: m.run(sc.t_end, dt=sc.dt, every=10, record=sc.record, set=st, progress=False),
                         repeat)

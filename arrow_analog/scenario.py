@@ -144,23 +144,30 @@ def build_machine(patch, inputs: dict):
     return Machine(compile_patch(p))
 
 
+def set_up(sc: Scenario, ref=None):
+    """The scenario's start on the machine: (machine, trim, settings, start state).
+
+    The reference is trimmed at the scenario's condition, any explicit ``ics``
+    go on top of the trim, and ``settings`` are the machine settings there.
+    """
+    from .flight.arrow import settings
+    from .flight.reference import STATE, Reference
+    from .flight.trim import trim
+    tr = trim(sc.mach, sc.alt, ref or Reference())
+    m = build_machine(sc.patch, sc.inputs)
+    x0 = tr.state.copy()
+    for name, value in sc.ics.items():
+        x0[STATE.index(name)] = value
+    return m, tr, settings(m, x0, tr.controls), x0
+
+
 def fly(sc: Scenario, ref=None, progress=None, method: str = "rk4", set: dict | None = None,
         halt_on_overload: bool = False) -> Flight:
     """Trim the reference at the scenario's condition, set the patch there, and run it.
 
     ``set`` (``{"BLOCK.PARAM": value}``) is applied on top of the trim's machine settings.
     """
-    from .flight.arrow import settings
-    from .flight.reference import Reference
-    from .flight.trim import trim
-    ref = ref or Reference()
-    from .flight.reference import STATE
-    tr = trim(sc.mach, sc.alt, ref)
-    m = build_machine(sc.patch, sc.inputs)
-    x0 = tr.state.copy()
-    for name, value in sc.ics.items():
-        x0[STATE.index(name)] = value
-    st = settings(m, x0, tr.controls)
+    m, tr, st, x0 = set_up(sc, ref)
     st.update(set or {})
     rec = m.run(sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, set=st, progress=progress,
                 method=method, halt_on_overload=halt_on_overload)
