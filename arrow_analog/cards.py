@@ -45,6 +45,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from .errors import AnalogError
+
 __all__ = ["Card", "CardError", "Erratum", "load_cards", "parse_value", "parse_scale",
            "card_summary", "draw_cards", "errata_path", "MACH_TAPS", "ALTITUDE_TAPS_FT",
            "CARDS_DIR"]
@@ -70,7 +72,7 @@ _ERRATUM_REQUIRED = ("card", "tap", "printed", "used", "evidence")
 _DIGITS = frozenset("0123456789")
 
 
-class CardError(ValueError):
+class CardError(AnalogError, ValueError):
     """A card file (or its errata file) is malformed; the message names file, card and field."""
 
 

@@ -26,13 +26,10 @@ import numpy as np
 from . import elements as E
 from . import kernel
 from .methods import method as _method
-from .netlist import Patch, PatchError, Problem, load_patch, loads
+from .errors import LoopError, PatchError, Problem, SettingError
+from .netlist import Patch, load_patch, loads
 from .program import MODES, Program, compile_patch
 from .recording import Overload, Recording
-
-
-class LoopError(RuntimeError):
-    """A high-gain loop that did not settle (names its blocks and the time)."""
 
 
 class Machine:

@@ -45,29 +45,8 @@ from pathlib import Path
 import yaml
 
 from .elements import BUILTIN_NETS, KINDS, MACHINE_UNIT, Kind
-
-
-# --------------------------------------------------------------------------- problems
-@dataclass(frozen=True)
-class Problem:
-    """One thing wrong with a patch, where it is."""
-
-    file: str
-    line: int | None
-    element: str | None
-    message: str
-
-    def __str__(self) -> str:
-        where = self.file if self.line is None else f"{self.file}:{self.line}"
-        return f"{where}: {self.element}: {self.message}" if self.element else f"{where}: {self.message}"
-
-
-class PatchError(ValueError):
-    """A patch that cannot be run; ``problems`` lists every one found."""
-
-    def __init__(self, problems):
-        self.problems = list(problems)
-        super().__init__("\n".join(str(p) for p in self.problems))
+from .errors import PatchError, Problem
+from .signals import signal_problem
 
 
 # --------------------------------------------------------------------------- data
@@ -440,13 +419,6 @@ def _read_sum(value, kind, params, problems, where):
     return terms
 
 
-_SIGNALS = {
-    "constant": (), "step": ("t", "v", "v0"), "ramp": ("t0", "t1", "v0", "v1"),
-    "pulse": ("t", "width", "v"), "doublet": ("t", "width", "v"),
-    "sine": ("amplitude", "freq_hz", "phase_deg", "offset"), "table": (),
-}
-
-
 def _check_options(b: Block, raw, problems):
     where = (b.file, b.line, b.name)
     k = b.kind.name
@@ -492,70 +464,5 @@ def _check_options(b: Block, raw, problems):
             problems.append(Problem(*where, problem))
 
 
-def signal_problem(sig) -> str | None:
-    """What is wrong with an input's ``signal`` spec, or None."""
-    if not isinstance(sig, dict) or len(sig) != 1:
-        return "signal must be one of " + ", ".join(_SIGNALS) + ", e.g. {step: {t: 1, v: 10}}"
-    (shape, spec), = sig.items()
-    if shape not in _SIGNALS:
-        return f"unknown signal {shape!r}{_suggest(shape, _SIGNALS)}"
-    if shape == "constant":
-        return None if _isnum(spec) else "constant takes a number"
-    if shape == "table":
-        if (not isinstance(spec, list) or len(spec) < 1
-                or not all(isinstance(p, list) and len(p) == 2 and all(_isnum(x) for x in p) for p in spec)):
-            return "table is a list of [t, v] points"
-        ts = [p[0] for p in spec]
-        if any(b < a for a, b in zip(ts, ts[1:])):
-            return "table times must not decrease"
-        return None
-    if not isinstance(spec, dict):
-        return f"{shape} takes a mapping of {', '.join(_SIGNALS[shape])}"
-    extra = set(spec) - set(_SIGNALS[shape])
-    if extra:
-        return f"{shape} has no {sorted(extra)[0]!r} (it takes {', '.join(_SIGNALS[shape])})"
-    if not all(_isnum(v) for v in spec.values()):
-        return f"{shape}: every value must be a number"
-    if shape in ("pulse", "doublet") and spec.get("width", 0) <= 0:
-        return f"{shape}: width must be positive"
-    if shape == "ramp" and spec.get("t1", 0) <= spec.get("t0", 0):
-        return "ramp: t1 must be after t0"
-    return None
-
-
-def _isnum(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-
-
-def signal_points(sig, scale: float = 1.0) -> list[tuple[float, float]] | None:
-    """An input's signal as (t, volts) points, linear between, held after the last.
-
-    A repeated time is a jump: the later point holds from that instant.  Returns
-    None for a sine (the kernel evaluates it directly).
-
-    >>> signal_points({"doublet": {"t": 1, "width": 0.5, "v": 10}})
-    [(0.0, 0.0), (1.0, 0.0), (1.0, 10.0), (1.5, 10.0), (1.5, -10.0), (2.0, -10.0), (2.0, 0.0)]
-    """
-    (shape, s), = sig.items()
-    if shape == "constant":
-        pts = [(0.0, s)]
-    elif shape == "step":
-        v0 = s.get("v0", 0.0)
-        pts = [(0.0, v0), (s.get("t", 0.0), v0), (s.get("t", 0.0), s["v"])]
-    elif shape == "ramp":
-        pts = [(0.0, s.get("v0", 0.0)), (s["t0"], s.get("v0", 0.0)), (s["t1"], s["v1"])]
-    elif shape == "pulse":
-        t, w = s.get("t", 0.0), s["width"]
-        pts = [(0.0, 0.0), (t, 0.0), (t, s["v"]), (t + w, s["v"]), (t + w, 0.0)]
-    elif shape == "doublet":
-        t, w, v = s.get("t", 0.0), s["width"], s["v"]
-        pts = [(0.0, 0.0), (t, 0.0), (t, v), (t + w, v), (t + w, -v), (t + 2 * w, -v), (t + 2 * w, 0.0)]
-    elif shape == "table":
-        pts = [(p[0], p[1]) for p in s]
-    else:
-        return None
-    return [(float(t), float(v) * scale) for t, v in pts]
-
-
 __all__ = ["Problem", "PatchError", "Net", "Block", "Patch", "load_patch", "loads", "build_patch",
-           "LinedSafeLoader", "signal_points", "signal_problem", "MACHINE_UNIT"]
+           "LinedSafeLoader", "MACHINE_UNIT"]

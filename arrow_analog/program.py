@@ -47,7 +47,8 @@ import numpy as np
 
 from . import elements as E
 from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
-from .netlist import Patch, PatchError, Problem, signal_points
+from .netlist import Patch, PatchError, Problem
+from .signals import signal_points, signal_problem, sine_parameters
 
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
@@ -112,15 +113,20 @@ class Program:
         return x
 
 
-def compile_patch(patch: Patch, cards=None) -> Program:
+def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Program:
     """Validate the patch and lay it out as arrays.
 
     ``cards`` is a ``{number: Card}`` set for blocks that take ``card: N``;
     when None and the patch needs one, the patch's ``card_set`` (default
-    ``cg29``) is loaded.  Raises :class:`PatchError` with every problem.
+    ``cg29``) is loaded.  ``inputs`` is an overlay on the patch's input
+    elements, ``{block: {"signal": ..., "units": "volts" | "eng"}}`` (a
+    scenario's pilot inputs, say): the patch itself is not changed.
+    Raises :class:`PatchError` with every problem.
     """
     g = patch_graph(patch)
     validate(g)
+    overlay = dict(inputs or {})
+    _check_overlay(patch, overlay)
     if cards is None and any("card" in b.options for b in patch.blocks.values()):
         from .cards import load_cards
         cards = load_cards(patch.card_set or "cg29")
@@ -179,12 +185,11 @@ def compile_patch(patch: Patch, cards=None) -> Program:
         elif k.opcode == E.CARD:
             par.append(0.0)      # β of the loading law (0: ideal)
         elif k.opcode == E.INPUT:
-            sig = b.options["signal"]
-            scale = patch.nets[b.outs["out"]].scale if b.options.get("units") == "eng" else 1.0
+            opts = {**b.options, **overlay.get(name, {})}
+            sig = opts["signal"]
+            scale = patch.nets[b.outs["out"]].scale if opts.get("units") == "eng" else 1.0
             if "sine" in sig:
-                s = sig["sine"]
-                par.extend([s.get("amplitude", 1.0) * scale, s.get("freq_hz", 1.0),
-                            s.get("phase_deg", 0.0), s.get("offset", 0.0) * scale])
+                par.extend(sine_parameters(sig, scale))
             else:
                 pts = signal_points(sig, scale)
                 cols["aux"][i], cols["aux2"][i] = len(tab_x), len(pts)
@@ -283,6 +288,27 @@ def compile_patch(patch: Patch, cards=None) -> Program:
         b = patch.blocks[name]
         _derive(b, arrays.par, int(arrays.p0[block_index[name]]), prog)
     return prog
+
+
+def _check_overlay(patch: Patch, overlay: dict) -> None:
+    problems = []
+    for name, opts in overlay.items():
+        b = patch.blocks.get(name)
+        if b is None or b.kind.opcode != E.INPUT:
+            what = "no such block" if b is None else f"a {b.kind.name}, not an input"
+            problems.append(Problem(patch.files[0] if patch.files else "<patch>", None, name,
+                                    f"an input signal is given for {name}, but it is {what}"))
+            continue
+        unknown = set(opts) - {"signal", "units"}
+        prob = signal_problem(opts.get("signal", b.options.get("signal")))
+        if unknown:
+            prob = f"an input overlay takes signal and units, not {sorted(unknown)[0]!r}"
+        elif opts.get("units", "volts") not in ("volts", "eng"):
+            prob = f"units must be volts or eng, not {opts['units']!r}"
+        if prob:
+            problems.append(Problem(b.file, b.line, name, prob))
+    if problems:
+        raise PatchError(problems)
 
 
 def derivative_cone(g) -> set:

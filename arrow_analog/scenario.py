@@ -25,13 +25,14 @@ from pathlib import Path
 
 import yaml
 
-from .netlist import PatchError, Problem, signal_problem
+from .errors import AnalogError, PatchError, Problem
+from .signals import signal_problem
 
 _KEYS = {"scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "record", "every"}
 DEFAULT_RECORD = ["2a", "2q", "2th", "-V/50", "h/800", "10nz"]
 
 
-class ScenarioError(ValueError):
+class ScenarioError(AnalogError, ValueError):
     """A scenario file that cannot be flown; the message names the file and the key."""
 
 
@@ -128,20 +129,19 @@ class Flight:
 
 
 def build_machine(patch, inputs: dict):
-    """The patch compiled with the scenario's input signals on its control inputs."""
+    """The patch compiled with the scenario's input signals on its control inputs (an overlay: the patch is not edited)."""
     from .flight.arrow import CONTROLS
     from .machine import Machine
     from .netlist import load_patch
     from .program import compile_patch
     p = load_patch(patch)
+    overlay = {}
     for name, sig in inputs.items():
         block, net = CONTROLS[name]
-        b = p.blocks.get(block)
-        if b is None:
+        if block not in p.blocks:
             raise PatchError([Problem(str(patch), None, block, f"the scenario's control {name} needs input block {block}")])
-        b.options["signal"] = sig
-        b.options["units"] = "eng"
-    return Machine(compile_patch(p))
+        overlay[block] = {"signal": sig, "units": "eng"}
+    return Machine(compile_patch(p, inputs=overlay))
 
 
 def set_up(sc: Scenario, ref=None):

@@ -86,7 +86,7 @@ def check_report(readings, tol: float = 0.1) -> str:
 
 def control_history(trim_controls: Controls, inputs: dict):
     """(u(t), breakpoints): the scenario's inputs, in engineering units, about the trim controls."""
-    from ..netlist import signal_points
+    from ..signals import signal_points
     tables = {}
     breaks = set()
     for name, sig in inputs.items():

@@ -10,13 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import AnalogError
 from . import aircraft as ac
 from .reference import Controls, Reference
 
 ALPHA_MAX = 25.0       # deg: beyond it the cards (linear in α) are no longer the aircraft
 
 
-class NoTrim(ValueError):
+class NoTrim(AnalogError, ValueError):
     """No steady level flight here; the message says why.
 
     ``thrust`` (lb) and ``alpha`` (deg) are what level flight would need, where
