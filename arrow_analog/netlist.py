@@ -33,7 +33,7 @@ as a :class:`PatchError` whose lines read ``file:line: element: message``.
 >>> loads('blocks: [{name: P1, kind: pot, in: +ref, k: 1.5, out: x}]')
 Traceback (most recent call last):
 ...
-arrow_analog.netlist.PatchError: <string>:1: P1: k = 1.5 is outside [0, 1]
+arrow_analog.errors.PatchError: <string>:1: P1: k = 1.5 is outside [0, 1]
 """
 from __future__ import annotations
 
