@@ -1,0 +1,39 @@
+"""Where the data shipped with the package lives: the card sets, the patches, the examples.
+
+In an installed wheel they are package data under ``arrow_analog/data/``
+(the build copies the repository's top-level ``cards/``, ``patches/`` and
+``examples/`` there); in a source checkout (an editable install) they are
+those top-level folders themselves.  Both are found through
+:mod:`importlib.resources`, so nothing depends on the working folder.
+
+>>> (data_path("cards") / "cg29.yaml").is_file()
+True
+>>> data_path("patches", "arrow").is_dir()
+True
+"""
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+#: the folders of data the package carries
+FOLDERS = ("cards", "patches", "examples")
+
+
+def data_root() -> Path:
+    """The folder holding ``cards/``, ``patches/`` and ``examples/``."""
+    package = Path(str(resources.files("arrow_analog")))
+    shipped = package / "data"
+    if (shipped / "cards").is_dir():
+        return shipped
+    return package.parent            # a source checkout: the repository's top level
+
+
+def data_path(*parts: str) -> Path:
+    """A path inside the shipped data, e.g. ``data_path("patches", "arrow")``."""
+    if not parts or parts[0] not in FOLDERS:
+        raise ValueError(f"shipped data lives in {', '.join(FOLDERS)}, not {parts[:1]}")
+    return data_root().joinpath(*parts)
+
+
+__all__ = ["FOLDERS", "data_root", "data_path"]
