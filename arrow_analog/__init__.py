@@ -15,7 +15,7 @@ from .machine import LoopError, Machine, load, load_string
 from .netlist import PatchError
 from .recording import Recording
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 
 def __getattr__(name):

@@ -13,9 +13,10 @@ import statistics
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
+
+from .resources import data_path
 
 MACH_TAPS = [0, .5, .7, .9, 1.0, 1.05, 1.10, 1.15, 1.20, 1.40, 1.70, 2.00, 2.50]
 
@@ -114,12 +115,11 @@ def main(args) -> int:
           f"{args.seconds:g} s at 1 ms; min {lo:.3f}, max {hi:.3f})")
     med_e, _, _ = _time(lambda: m.run(args.seconds, dt=dt, every=10, method="euler", progress=False), args.repeat)
     print(f"kernel (numba), Euler: {n / med_e:,.0f} steps/s")
-    root = Path(__file__).resolve().parent.parent
-    arrow_steps_per_s(root / "examples" / "arrow_elevator_doublet.yaml", args.repeat)
+    arrow_steps_per_s(data_path("examples", "arrow_elevator_doublet.yaml"), args.repeat)
     no = 200
     med_o, _, _ = _time(lambda: m.run(no * dt, dt=dt, engine="oracle", progress=False), 1)
     print(f"oracle (pure Python), RK4: {no / med_o:,.0f} steps/s  ({med_o:.2f} s for {no} steps)")
-    patch = root / "examples" / "decay.yaml"
+    patch = data_path("examples", "decay.yaml")
     cmd = [sys.executable, "-m", "arrow_analog.cli", "run", str(patch), "--t-end", "1"]
     subprocess.run(cmd, capture_output=True, check=True)          # make sure the cache is warm
     med_s, lo_s, hi_s = _time(lambda: subprocess.run(cmd, capture_output=True, check=True), args.repeat)

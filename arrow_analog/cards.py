@@ -46,6 +46,7 @@ import numpy as np
 import yaml
 
 from .errors import AnalogError
+from .resources import data_path
 
 __all__ = ["Card", "CardError", "Erratum", "load_cards", "parse_value", "parse_scale",
            "card_summary", "draw_cards", "errata_path", "MACH_TAPS", "ALTITUDE_TAPS_FT",
@@ -57,7 +58,8 @@ MACH_TAPS = (0.0, 0.5, 0.7, 0.9, 1.0, 1.05, 1.10, 1.15, 1.20, 1.40, 1.70, 2.00, 
 ALTITUDE_TAPS_FT = (0.0, 5000.0, 10000.0, 15000.0, 20000.0, 25000.0, 30000.0, 35000.0,
                     40000.0, 50000.0, 60000.0, 70000.0, 80000.0)
 #: The project's card folder; the environment variable ARROW_ANALOG_CARDS names another.
-CARDS_DIR = Path(__file__).resolve().parent.parent / "cards"
+#: the card sets shipped with the package
+CARDS_DIR = data_path("cards")
 ENV_VAR = "ARROW_ANALOG_CARDS"
 
 TAP_KINDS = ("mach", "altitude", "blank")

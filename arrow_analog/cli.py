@@ -5,8 +5,10 @@ import argparse
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_PATCH = ROOT / "examples" / "arrow_elevator_doublet.yaml"
+from . import __version__
+from .resources import data_path, shipped
+
+DEFAULT_PATCH = data_path("examples", "arrow_elevator_doublet.yaml")
 DEFAULT_T_END = 10.0
 DEFAULT_DT = 1e-3
 
@@ -37,6 +39,14 @@ def _parse_modes(text):
     return modes
 
 
+def _patch_path(name) -> Path:
+    """A patch or scenario argument: a path, or the name of a shipped example or patch (``oscillator``, ``arrow``)."""
+    p = Path(name)
+    if not p.exists() and shipped(name) is not None:
+        return shipped(name)
+    return p
+
+
 def _fail(message: str, code: int = 1):
     print(message, file=sys.stderr)
     return code
@@ -49,7 +59,7 @@ def cmd_run(args) -> int:
     from .scenario import is_scenario
 
     default_job = args.patch is None
-    patch = Path(args.patch) if args.patch else DEFAULT_PATCH
+    patch = _patch_path(args.patch) if args.patch else DEFAULT_PATCH
     if is_scenario(patch):
         return _fly(args, patch, default_job)
     try:
@@ -164,7 +174,7 @@ def cmd_check(args) -> int:
     from .program import compile_patch
 
     try:
-        patch = load_patch(args.patch)
+        patch = load_patch(_patch_path(args.patch))
         validate(patch_graph(patch))
         prog = compile_patch(patch)
     except PatchError as e:
@@ -268,10 +278,11 @@ def cmd_bench(args) -> int:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="arrow-analog",
                                 description="The Avro Arrow flight simulator's analog computer, at its patch panel.")
+    p.add_argument("--version", action="version", version=f"arrow-analog {__version__}")
     sub = p.add_subparsers(dest="cmd")
 
     r = sub.add_parser("run", help="run a patch: overload report, recording, strip chart")
-    r.add_argument("patch", nargs="?", help=f"patch file or folder of sheets (default: {DEFAULT_PATCH.relative_to(ROOT)})")
+    r.add_argument("patch", nargs="?", help=f"patch or scenario file, folder of sheets, or a shipped example's name (default: the shipped examples/{DEFAULT_PATCH.name})")
     r.add_argument("--t-end", type=float, default=None, help="run length, s (default 10; a scenario's own)")
     r.add_argument("--dt", type=float, default=None, help="step, s (default 0.001; a scenario's own)")
     r.add_argument("--method", default="rk4", help="rk4 (default), heun, midpoint or euler")
@@ -287,7 +298,7 @@ def main(argv=None) -> int:
     r.set_defaults(func=cmd_run)
 
     c = sub.add_parser("check", help="validate a patch; list every problem")
-    c.add_argument("patch")
+    c.add_argument("patch", help="patch file, folder of sheets, or a shipped patch's name (arrow)")
     c.add_argument("--static", action="store_true",
                    help="also the static check: every amplifier in IC mode against the reference, at trim")
     c.add_argument("--mach", type=float, default=0.9)

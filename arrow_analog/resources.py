@@ -29,6 +29,25 @@ def data_root() -> Path:
     return package.parent            # a source checkout: the repository's top level
 
 
+def shipped(name: str) -> Path | None:
+    """A shipped example or patch named without its folder: ``oscillator``, ``arrow_rudder_doublet``, ``arrow``.
+
+    So that ``arrow-analog run oscillator`` works from any folder.  None if
+    there is no such example or patch.
+
+    >>> shipped("arrow").name, shipped("oscillator").name, shipped("no such thing")
+    ('arrow', 'oscillator.yaml', None)
+    """
+    name = str(name)
+    if not name or any(c in name for c in "/\\") or name.startswith("."):
+        return None
+    stem = name[:-5] if name.endswith(".yaml") else name
+    for p in (data_path("examples", f"{stem}.yaml"), data_path("patches", stem)):
+        if p.exists():
+            return p
+    return None
+
+
 def data_path(*parts: str) -> Path:
     """A path inside the shipped data, e.g. ``data_path("patches", "arrow")``."""
     if not parts or parts[0] not in FOLDERS:
@@ -36,4 +55,4 @@ def data_path(*parts: str) -> Path:
     return data_root().joinpath(*parts)
 
 
-__all__ = ["FOLDERS", "data_root", "data_path"]
+__all__ = ["FOLDERS", "data_root", "data_path", "shipped"]
