@@ -49,7 +49,7 @@ from .errors import AnalogError
 from .resources import data_path
 
 __all__ = ["Card", "CardError", "Erratum", "load_cards", "parse_value", "parse_scale",
-           "card_summary", "draw_cards", "errata_path", "MACH_TAPS", "ALTITUDE_TAPS_FT",
+           "card_summary", "errata_path", "MACH_TAPS", "ALTITUDE_TAPS_FT",
            "CARDS_DIR"]
 
 #: The Mach numbers of the 13 taps of every Mach card (report 70/Sim/14).
@@ -545,61 +545,3 @@ def card_summary(cards: dict) -> str:
             mid = f"{c.fractions.min():9.4f} {c.fractions.max():9.4f}{sat}"
         rows.append(f"{n:>4}  {c.ascii[:26]:<26} {c.tap_kind:<8} {mid} {len(c.corrections):>4}")
     return "\n".join(rows)
-
-
-def _safe_filename(text: str) -> str:
-    return "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in text)
-
-
-def draw_cards(cards: dict, outdir) -> list[Path]:
-    """One PNG per non-blank card in ``outdir`` (created if needed; files of the same name
-    are overwritten): the values used against Mach or altitude, taps marked, printed values
-    that differ shown as red crosses, the tap fractions on a second y axis."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    out = Path(outdir)
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for n, c in cards.items():
-        if c.blank:
-            continue
-        fig = Figure(figsize=(7.0, 4.2))
-        FigureCanvasAgg(fig)
-        ax = fig.add_subplot(1, 1, 1)
-        x = c.taps / 1000.0 if c.tap_kind == "altitude" else c.taps
-        ax.plot(x, c.values, "-o", color="tab:blue", ms=4, label="value used")
-        printed = []
-        for i, p in enumerate(c.printed):
-            try:
-                v = parse_value(p)
-            except ValueError:      # '=0.675': say what was printed; '' (reconstructed): nothing
-                if p.strip():
-                    ax.annotate(f"printed {p!r}", (x[i], c.values[i]), textcoords="offset points",
-                                xytext=(4, 8), fontsize=8, color="red")
-                continue
-            if v != c.values[i]:
-                printed.append((x[i], v))
-        if printed:
-            px, pv = zip(*printed)
-            ax.plot(px, pv, "x", color="red", ms=9, mew=2, label="as printed")
-        ax.set_xlabel("altitude (1000 ft)" if c.tap_kind == "altitude" else "Mach number")
-        ax.set_ylabel(f"value ({c.ascii})")
-        for xi in x:
-            ax.axvline(xi, color="0.9", lw=0.6, zorder=0)
-        ax2 = ax.twinx()
-        ax2.plot(x, c.fractions, "--", color="tab:green", lw=1, label="tap fraction")
-        lo, hi = min(-0.05, c.fractions.min() * 1.1), max(0.05, c.fractions.max() * 1.1)
-        ax2.set_ylim(max(lo, -1.1), min(hi, 1.1))
-        ax2.set_ylabel(f"tap fraction = {c.scale:.5g}" + (" x M" if c.mach_factor else "")
-                       + " x value", color="tab:green")
-        fix = f"  [{len(c.corrections)} correction(s)]" if c.corrections else ""
-        fig.suptitle(f"card {n}: {c.name}{fix}")
-        h1, l1 = ax.get_legend_handles_labels()
-        h2, l2 = ax2.get_legend_handles_labels()
-        ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="best")
-        fig.tight_layout()
-        path = out / f"card{n:02d}_{_safe_filename(c.ascii)}.png"
-        fig.savefig(path, dpi=90)
-        written.append(path)
-    return written

@@ -207,7 +207,8 @@ def cmd_kinds(args) -> int:
 
 
 def cmd_cards(args) -> int:
-    from .cards import CardError, card_summary, draw_cards, load_cards
+    from .cards import CardError, card_summary, load_cards
+    from .plots import draw_cards
     try:
         cards = load_cards(args.card_set, path=args.path)
     except CardError as e:

@@ -27,8 +27,9 @@ import difflib
 
 import networkx as nx
 
-from .elements import BUILTIN_NETS, HIGHGAIN, SERVO
-from .netlist import Net, Patch, PatchError, Problem
+from .elements import BUILTIN_NETS
+from .errors import PatchError, Problem
+from .netlist import Net, Patch
 
 
 class UnknownNetError(PatchError):
@@ -68,7 +69,7 @@ def patch_graph(patch: Patch) -> nx.DiGraph:
     """The patch's block graph.  Nets driven by no block get no edges."""
     g = nx.DiGraph(patch=patch)
     for b in patch.blocks.values():
-        g.add_node(b.name, block=b, stateful=_stateful(b), highgain=b.kind.opcode == HIGHGAIN)
+        g.add_node(b.name, block=b, stateful=b.kind.holds_state(b), highgain=b.kind.high_gain)
     drv = drivers(patch)
     for b in patch.blocks.values():
         for _port, net in b.input_nets():
@@ -84,13 +85,6 @@ def _edge(g, src, dst, net):
         g.edges[src, dst]["nets"].add(net)
     else:
         g.add_edge(src, dst, nets={net})
-
-
-def _stateful(b) -> bool:
-    """Integrators and servos with a position loop hold state."""
-    if b.kind.opcode == SERVO:
-        return b.params.get("wn", 0.0) > 0.0
-    return b.kind.stateful
 
 
 def check_nets(g: nx.DiGraph) -> None:
@@ -135,12 +129,10 @@ def check_servos(g: nx.DiGraph) -> None:
     patch: Patch = g.graph["patch"]
     bad = []
     for b in patch.blocks.values():
-        if b.servo is None:
-            if b.kind.name in ("card", "resolver"):
-                bad.append(_problem(patch, b.name, f"a {b.kind.name} must be on a servo shaft (servo: NAME)"))
+        if b.servo is None:       # a required shaft left open is the loader's problem, found there
             continue
         other = patch.blocks.get(b.servo)
-        if other is None or other.kind.opcode != SERVO:
+        if other is None or not other.kind.drives_shaft:
             what = "no block" if other is None else f"a {other.kind.name}, not a servo"
             bad.append(_problem(patch, b.name, f"servo {b.servo!r} is {what}"))
     if bad:

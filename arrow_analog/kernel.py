@@ -23,32 +23,44 @@ Compiled with ``cache=True`` and without fastmath, so that
 :mod:`arrow_analog.oracle` (the same functions run as plain Python) gives
 bit-identical results.
 
-Status codes returned by :func:`run`: ``OK``, ``HALTED`` (first overload, when
-asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the workspace's ``info[0]``
-holds the loop).
+The boundary is narrow: :func:`prepare` gathers everything a run reads and
+writes into one :class:`PreparedRun` of named groups (state, events,
+recorder, overload latch, work space), and :func:`run` takes it and the
+steps to make.  It is called once per chunk of steps, so the tuple costs
+nothing per step.  Status codes returned by :func:`run`: ``OK``, ``HALTED``
+(first overload, when asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the
+workspace's ``info[0]`` holds the loop).
 """
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 from numba import njit
 
-from .elements import (CARD, DEADZONE, DIODE, HIGHGAIN, INPUT, LIMITER, MACHINE_UNIT, MULTIPLIER,
-                       POT, RELAY, RESOLVER, SERVO, SUMMER)
-from .program import HDR, LOOP_CLOSE, LOOP_OPEN, NONE
+from .elements import (CARD, CARD_BETA, DEADZONE, DEADZONE_D, DIODE, DIODE_BIAS, DIODE_FORWARD, HIGHGAIN,
+                       HIGHGAIN_GAIN, INPUT, INPUT_AMPLITUDE, INPUT_FREQ_HZ, INPUT_OFFSET, INPUT_PHASE_DEG,
+                       INPUT_SINE_OFFSET, LIMITER, LIMITER_HI, LIMITER_LO, LOOP_MAXIT, LOOP_TOL, MACHINE_UNIT,
+                       MODE_IC, MODE_OP, MULTIPLIER, MULTIPLIER_K, POT, POT_FRACTION, RELAY, RELAY_HYSTERESIS,
+                       RESOLVER, RESOLVER_DEG_PER_VOLT, SERVO, SERVO_HI, SERVO_LO, SERVO_RATE, SERVO_WN,
+                       SERVO_ZETA, SUMMER)
+from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
 
 OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
 MU = MACHINE_UNIT
-LOOP_TOL = 1e-9       # V: a loop is solved when the chord step is below this
-LOOP_MAXIT = 50
 LOOP_CHORD = 3        # chord iterations on a loop's last Jacobian before it is found afresh
 LOOP_FD = 1e-3        # V: finite-difference step for the loop Jacobian
 BASE, FD, ITER, FINAL = 0, 1, 2, 3    # what the last pass of a loop's body was
-MODE_OP, MODE_HOLD, MODE_IC = 0, 1, 2
 DEG = math.pi / 180.0
+#: the demand recorded for an integrator the limit holds against its input: just past the machine unit
+HELD_DEMAND = MU + 1e-9
+#: demands this close past the limit are an integrator held there (its peak is then the limit itself)
+HELD_BAND = MU + 1e-6
 # unsigned offsets into the patch program (so that its indices stay unsigned)
-U1, U2, U3, U8, UHDR = np.uint64(1), np.uint64(2), np.uint64(3), np.uint32(8), np.uint64(HDR)
+U1, U2, U8, UHDR = np.uint64(1), np.uint64(2), np.uint32(8), np.uint64(HDR)
+H_OUT, H_P0, H_BLOCK = np.uint64(HDR_OUT), np.uint64(HDR_P0), np.uint64(HDR_BLOCK)
+H_AUX, H_AUX2 = np.uint64(HDR_AUX), np.uint64(HDR_AUX2)
 
 
 @njit(cache=True, inline='always')
@@ -73,7 +85,7 @@ def _between(e, lo, hi):
 def _servo_command(a, i, v):
     """A servo's command: the sum of its inputs, within its shaft stops."""
     p = a.p0[i]
-    return _between(_wsum(a, i, v), a.par[p + 3], a.par[p + 4])
+    return _between(_wsum(a, i, v), a.par[p + SERVO_LO], a.par[p + SERVO_HI])
 
 
 @njit(cache=True, inline='always')
@@ -161,12 +173,13 @@ def _run_records(code, gain, par, tab_x, tab_y, out_net, lt0, loop_tear, pc, pc1
     body_pc = pc
     body_pf = pf
     while pc < pc1:
-        w = code[pc]
+        rec = pc                                # the record: its header, then its n input nets from q on
+        w = code[rec]
         op = w & 255
         n = w >> U8
-        out = code[pc + U1]
-        p = code[pc + U2]
-        q = pc + UHDR
+        out = code[rec + H_OUT]
+        p = code[rec + H_P0]
+        q = rec + UHDR
         pc = q + n
         if op == SUMMER:
             s = 0.0
@@ -174,18 +187,18 @@ def _run_records(code, gain, par, tab_x, tab_y, out_net, lt0, loop_tear, pc, pc1
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
             if cm:                              # overloads are read at the commit only
-                dem[code[q - U3]] = -s
+                dem[code[rec + H_BLOCK]] = -s
             v[out] = _clip(-s)
         elif op == POT:
-            v[out] = par[p + 3] * v[code[q]]
+            v[out] = par[p + POT_FRACTION] * v[code[q]]
         elif op == MULTIPLIER:
-            e = par[p] * v[code[q]] * v[code[q + U1]] / MU
+            e = par[p + MULTIPLIER_K] * v[code[q]] * v[code[q + U1]] / MU
             if cm:
-                dem[code[q - U3]] = e
+                dem[code[rec + H_BLOCK]] = e
             v[out] = _clip(e)
         elif op == CARD:
-            f = _interp(tab_x, tab_y, code[q - U2], code[q - U1], v[code[q + U1]])
-            beta = par[p + 2]
+            f = _interp(tab_x, tab_y, code[rec + H_AUX], code[rec + H_AUX2], v[code[q + U1]])
+            beta = par[p + CARD_BETA]
             if beta > 0.0:
                 m = abs(f)
                 f = f / (1.0 + m * (1.0 - m) / beta)
@@ -195,12 +208,12 @@ def _run_records(code, gain, par, tab_x, tab_y, out_net, lt0, loop_tear, pc, pc1
             for k in range(n):
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
-            v[out] = _between(s, par[p + 3], par[p + 4])
+            v[out] = _between(s, par[p + SERVO_LO], par[p + SERVO_HI])
         elif op == RELAY:
             e1 = v[code[q]]
-            h = par[p]
+            h = par[p + RELAY_HYSTERESIS]
             if h > 0.0:
-                i = code[q - U3]
+                i = code[rec + H_BLOCK]
                 on = mem[i]
                 if e1 > 0.5 * h:
                     on = 1.0
@@ -212,10 +225,10 @@ def _run_records(code, gain, par, tab_x, tab_y, out_net, lt0, loop_tear, pc, pc1
                 on = 1.0 if e1 > 0.0 else 0.0
             v[out] = v[code[q + U2]] if on > 0.5 else v[code[q + U1]]
         elif op == LIMITER:
-            v[out] = _between(v[code[q]], par[p], par[p + 1])
+            v[out] = _between(v[code[q]], par[p + LIMITER_LO], par[p + LIMITER_HI])
         elif op == DEADZONE:
             e = v[code[q]]
-            d = par[p]
+            d = par[p + DEADZONE_D]
             if e > d:
                 v[out] = e - d
             elif e < -d:
@@ -223,33 +236,36 @@ def _run_records(code, gain, par, tab_x, tab_y, out_net, lt0, loop_tear, pc, pc1
             else:
                 v[out] = 0.0
         elif op == DIODE:
-            e = v[code[q]] - par[p]
-            if par[p + 1] > 0.5:
+            e = v[code[q]] - par[p + DIODE_BIAS]
+            if par[p + DIODE_FORWARD] > 0.5:
                 v[out] = e if e > 0.0 else 0.0
             else:
                 v[out] = e if e < 0.0 else 0.0
         elif op == RESOLVER:
-            th = v[code[q + U2]] * par[p] * DEG
+            th = v[code[q + U2]] * par[p + RESOLVER_DEG_PER_VOLT] * DEG
             x = v[code[q]]
             y = v[code[q + U1]]
             c = math.cos(th)
             sn = math.sin(th)
             v[out] = x * c - y * sn
-            v[code[q - U2]] = x * sn + y * c
+            v[code[rec + H_AUX]] = x * sn + y * c
         elif op == INPUT:
-            if code[q - U2] != NONE:
-                v[out] = par[p] + _interp(tab_x, tab_y, code[q - U2], code[q - U1], t)
+            if code[rec + H_AUX] != NONE:
+                v[out] = par[p + INPUT_OFFSET] + _interp(tab_x, tab_y, code[rec + H_AUX], code[rec + H_AUX2], t)
             else:
-                v[out] = par[p] + par[p + 1] * math.sin(2.0 * math.pi * par[p + 2] * t + par[p + 3] * DEG) + par[p + 4]
+                v[out] = (par[p + INPUT_OFFSET]
+                          + par[p + INPUT_AMPLITUDE] * math.sin(2.0 * math.pi * par[p + INPUT_FREQ_HZ] * t
+                                                                + par[p + INPUT_PHASE_DEG] * DEG)
+                          + par[p + INPUT_SINE_OFFSET])
         elif op == HIGHGAIN:
             s = 0.0
             for k in range(n):
                 s += gain[pf + k] * v[code[q + k]]
             pf += n
-            R[slot, r] = v[out] / par[p] + s
+            R[slot, r] = v[out] / par[p + HIGHGAIN_GAIN] + s
             r += 1
         elif op == LOOP_OPEN:
-            j = code[q - U2]
+            j = code[rec + H_AUX]
             body_pc = pc
             body_pf = pf
             phase = BASE
@@ -370,24 +386,30 @@ def _lu_solve(J, j, n, piv, b):
 
 
 @njit(cache=True)
-def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, ev_mode, ev,
-        every, rec_idx, rec_t, rec, row, ov_first, ov_peak, ov_steps, halt, work, err):
-    """Advance steps n0 .. n1 (and commit step n1 too when ``final``). Returns (status, last n).
+def run(r, n0, n1, final, t0, dt, halt):
+    """Advance the prepared run ``r`` (:func:`prepare`) over steps n0 .. n1 (and commit step n1 too when ``final``).
 
-    Each stage j of a step is one *evaluation*: it settles every net at
-    (t + C[j] dt, state) and writes the state derivatives in K[j]: stateful
-    outputs from the state, the patch program's records, the integrators'
-    and servos' derivatives.  Stage 0 is the commit (mode switches due and IC
-    resets before it; overload latch and recording after it).  The
-    evaluation is written once, here, not called: a call would take a
-    reference to each of its arrays at every stage.
+    Returns (status, last n).  Each stage j of a step is one *evaluation*: it
+    settles every net at (t + C[j] dt, state) and writes the state
+    derivatives in K[j]: stateful outputs from the state, the patch
+    program's records, the integrators' and servos' derivatives.  Stage 0 is
+    the commit (mode switches due and IC resets before it; overload latch
+    and recording after it).  The evaluation is written once, here, not
+    called: a call would take a reference to each of its arrays at every
+    stage.
 
-    ``work`` is (v, dem, K, xs, ws); every array is updated in place so that a
-    run may be split into chunks with bit-identical results.  A run of
-    n0 = n1 = 0 with ``final`` is one commit: :meth:`Machine.settle` uses it
-    (with ``ic`` equal to the state, so that IC mode holds the state).
+    Every array of ``r`` is updated in place, so that a run may be split into
+    chunks with bit-identical results.  A run of n0 = n1 = 0 with ``final``
+    is one commit: :meth:`Machine.settle` uses it (with the ICs equal to the
+    state, so that IC mode holds the state).
     """
-    v, dem, K, xs, ws = work
+    a = r.arrays
+    A, B, C = r.tableau
+    x, xraw, mode, mem, ic = r.state
+    ev_n, ev_s, ev_mode, ev = r.events
+    every, rec_idx, rec_t, rec, row = r.recorder
+    ov_first, ov_peak, ov_steps = r.latch
+    v, dem, K, xs, ws, err = r.work
     ns = B.shape[0]
     nx = x.shape[0]
     for n in range(n0, n1 + 1):
@@ -431,10 +453,10 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
                 i = a.servos[q]
                 pos = xs[a.st[i]]
                 p = a.p0[i]
-                if pos < a.par[p + 3]:
-                    pos = a.par[p + 3]
-                elif pos > a.par[p + 4]:
-                    pos = a.par[p + 4]
+                if pos < a.par[p + SERVO_LO]:
+                    pos = a.par[p + SERVO_LO]
+                elif pos > a.par[p + SERVO_HI]:
+                    pos = a.par[p + SERVO_HI]
                 v[a.out[i]] = pos
             rp = a.commit_run if commit else a.stage_run    # the whole patch, or what the derivatives need
             status = _run_records(a.code, a.gain, a.par, a.tab_x, a.tab_y, a.out, a.lt0, a.loop_tear,
@@ -459,12 +481,12 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
                 i = a.servos[q]
                 s = a.st[i]
                 p = a.p0[i]
-                wn = a.par[p]
+                wn = a.par[p + SERVO_WN]
                 cmd = _servo_command(a, i, v)
-                lo = a.par[p + 3]
-                hi = a.par[p + 4]
+                lo = a.par[p + SERVO_LO]
+                hi = a.par[p + SERVO_HI]
                 rate = xs[s + 1]
-                lim = a.par[p + 2]
+                lim = a.par[p + SERVO_RATE]
                 if lim > 0.0:
                     if rate > lim:
                         rate = lim
@@ -473,7 +495,7 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
                 if (xs[s] >= hi and rate > 0.0) or (xs[s] <= lo and rate < 0.0):
                     rate = 0.0
                 K[j, s] = rate
-                K[j, s + 1] = wn * wn * (cmd - xs[s]) - 2.0 * a.par[p + 1] * wn * xs[s + 1]
+                K[j, s + 1] = wn * wn * (cmd - xs[s]) - 2.0 * a.par[p + SERVO_ZETA] * wn * xs[s + 1]
             if not commit:
                 continue
             # -- the commit's overload latch and recording --
@@ -486,7 +508,7 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
                 if d <= MU and mode[s] == MODE_OP and abs(x[s]) >= MU:
                     r = -_wsum(a, i, v)
                     if (x[s] >= MU and r > 0.0) or (x[s] <= -MU and r < 0.0):
-                        d = MU + 1e-9
+                        d = HELD_DEMAND
                 dem[i] = d
                 if a.aux[i] >= 0 and a.aux2[i] == MODE_IC and v[a.aux[i]] > 0.0:
                     x[s] = ic[s]                 # relay-controlled reset: takes effect for this step
@@ -498,7 +520,7 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
                     if ov_first[q] < 0.0:
                         ov_first[q] = t
                         fresh = True
-                    if a.amp_int[q] == 1 and d < MU + 1e-6:
+                    if a.amp_int[q] == 1 and d < HELD_BAND:
                         d = MU                   # held at the limit: its peak is the limit
                     if d > ov_peak[q]:
                         ov_peak[q] = d
@@ -533,7 +555,21 @@ def run(a, x, xraw, mode, mem, ic, n0, n1, final, t0, dt, A, B, C, ev_n, ev_s, e
     return OK, n1
 
 
-def workspace(arrays, n_nets: int, n_states: int, n_stages: int):
+#: a run's state: integrator and servo states (``xraw``: before clipping), modes, relay memories, ICs
+State = namedtuple("State", ["x", "xraw", "mode", "mem", "ic"])
+#: mode switches: at step ``n``, state ``state`` (-1: every integrator) goes to ``mode``; ``next[0]`` is the next due
+Events = namedtuple("Events", ["n", "state", "mode", "next"])
+#: what the recorder keeps: every ``every``-th commit, the nets ``nets``, into ``t`` and ``data`` up to ``row[0]``
+Recorder = namedtuple("Recorder", ["every", "nets", "t", "data", "row"])
+#: the overload latch, per amplifier: time first overloaded (-1: never), peak |demand|, steps overloaded
+Latch = namedtuple("Latch", ["first", "peak", "steps"])
+#: scratch: net voltages, demands, stage derivatives, stage state, loop workspace, the time of a failure
+Work = namedtuple("Work", ["v", "dem", "K", "xs", "ws", "err"])
+#: everything :func:`run` reads and writes, made by :func:`prepare`
+PreparedRun = namedtuple("PreparedRun", ["arrays", "tableau", "state", "events", "recorder", "latch", "work"])
+
+
+def workspace(arrays, n_nets: int, n_states: int, n_stages: int) -> Work:
     """The kernel's scratch arrays, for one machine.
 
     ``ws`` is (J, R, dy, info, piv, have): per loop its factored Jacobian,
@@ -547,5 +583,35 @@ def workspace(arrays, n_nets: int, n_states: int, n_stages: int):
         ntear = max(ntear, int(arrays.lt0[j + 1] - arrays.lt0[j]))
     ws = (np.zeros((nloop, ntear, ntear)), np.zeros((2, ntear)), np.zeros(ntear), np.zeros(1, dtype=np.int64),
           np.zeros((nloop, ntear), dtype=np.int64), np.zeros(nloop, dtype=np.int64))
-    return (np.zeros(n_nets), np.zeros(n_blocks), np.zeros((n_stages, max(n_states, 1))),
-            np.zeros(max(n_states, 1)), ws)
+    return Work(np.zeros(n_nets), np.zeros(n_blocks), np.zeros((n_stages, max(n_states, 1))),
+                np.zeros(max(n_states, 1)), ws, np.zeros(1))
+
+
+def prepare(arrays, tableau, n_nets: int, x, ic, mode, events=None, record=(), n_rows: int = 1, every: int = 1,
+            builtin=()) -> PreparedRun:
+    """A run ready for :func:`run`: the arrays it reads and every array it writes, named and grouped.
+
+    ``arrays`` are the program's (with the run's parameters); ``tableau`` a
+    :class:`~arrow_analog.methods.Tableau`; ``x`` the state to start from and
+    ``ic`` the ICs that IC mode holds; ``mode`` each state's mode; ``events``
+    the ``(n, state, mode)`` arrays of mode switches; ``record`` the net
+    indices to record into ``n_rows`` rows, one every ``every`` steps;
+    ``builtin`` the ``(net index, volts)`` of the reference and ground.
+    """
+    work = workspace(arrays, n_nets, x.shape[0], tableau.stages)
+    for i, volts in builtin:
+        work.v[i] = volts
+    none = np.zeros(0, dtype=np.int64)
+    ev_n, ev_s, ev_mode = events if events is not None else (none, none, none)
+    nets = np.asarray(record, dtype=np.int64)
+    na = arrays.amps.shape[0]
+    return PreparedRun(
+        arrays=arrays,
+        tableau=(tableau.A, tableau.b, tableau.c),
+        state=State(x, x.copy(), mode, np.zeros(arrays.op.shape[0]), ic),
+        events=Events(ev_n, ev_s, ev_mode, np.zeros(1, dtype=np.int64)),
+        recorder=Recorder(int(every), nets, np.zeros(n_rows), np.zeros((n_rows, nets.shape[0])),
+                          np.zeros(1, dtype=np.int64)),
+        latch=Latch(np.full(na, -1.0), np.zeros(na), np.zeros(na, dtype=np.int64)),
+        work=work,
+    )

@@ -28,8 +28,14 @@ from . import kernel
 from .methods import method as _method
 from .errors import LoopError, PatchError, Problem, SettingError
 from .netlist import Patch, load_patch, loads
-from .program import MODES, Program, compile_patch
-from .recording import Overload, Recording
+from .oracle import run as oracle_run
+from .program import Program, compile_patch
+from .recording import NetInfo, Overload, Recording
+
+#: steps per kernel call: a long run is made in chunks (bit-identical to one call), with progress between
+CHUNK_STEPS = {"numba": 20000, "oracle": 500}
+#: the engines that run a patch: the compiled kernel, and the same source run as plain Python
+ENGINES = {"numba": kernel.run, "oracle": oracle_run}
 
 
 class Machine:
@@ -57,7 +63,7 @@ class Machine:
         try:
             return self.patch.nets[name]
         except KeyError:
-            raise KeyError(f"no net {name!r} in the patch") from None
+            raise SettingError(f"no net {name!r} in the patch") from None
 
     def integrators(self) -> list:
         return [n for n, b in self.patch.blocks.items() if b.kind.opcode == E.INTEGRATOR]
@@ -73,7 +79,7 @@ class Machine:
             b = self.patch.blocks.get(block)
             param = {"pot": "k", "integrator": "ic"}.get(b.kind.name if b else "", "")
             if not param:
-                raise KeyError(f"{name}: say which parameter, as BLOCK.PARAM")
+                raise SettingError(f"{name}: say which parameter, as BLOCK.PARAM")
         self.program.set_param(self.par if par is None else par, block, param, float(value))
 
     def get(self, name: str) -> float:
@@ -95,63 +101,43 @@ class Machine:
         ``engine``: "numba" (the kernel) or "oracle" (the same in plain Python).
         """
         if not (dt > 0 and math.isfinite(dt)):
-            raise ValueError(f"dt must be positive, not {dt}")
+            raise SettingError(f"dt must be positive, not {dt}")
         if not (t_end >= 0 and math.isfinite(t_end)):
-            raise ValueError(f"t_end must be >= 0, not {t_end}")
+            raise SettingError(f"t_end must be >= 0, not {t_end}")
+        if isinstance(every, bool) or int(every) != every or every < 1:
+            raise SettingError(f"every must be a whole number >= 1, not {every}")
         every = int(every)
-        if every < 1:
-            raise ValueError("every must be >= 1")
+        if engine not in ENGINES:
+            raise SettingError(f"engine is one of {', '.join(ENGINES)}, not {engine!r}")
         tab = _method(method)
-        prog, a = self.program, self.program.arrays
+        prog = self.program
         par = self.par.copy()
         for k, val in (set or {}).items():
             self.set(k, val, par)
-        a = a._replace(par=par)
+        a = prog.arrays._replace(par=par)
         n_steps = int(round(t_end / dt))
         if abs(n_steps * dt - t_end) > 1e-9 * max(1.0, t_end):
-            raise ValueError(f"t_end {t_end} is not a whole number of steps of {dt}")
+            raise SettingError(f"t_end {t_end} is not a whole number of steps of {dt}")
         names = list(prog.net_names) if record is None else list(record)
         for n in names:
             if n not in prog.net_index:
-                raise KeyError(f"cannot record {n!r}: no such net")
-        rec_idx = np.array([prog.net_index[n] for n in names], dtype=np.int64)
-        n_rows = n_steps // every + 1
-        rec_t = np.zeros(n_rows)
-        rec = np.zeros((n_rows, len(names)))
+                raise SettingError(f"cannot record {n!r}: no such net")
         x = prog.initial_state(par) if x0 is None else np.array(x0, dtype=float)
         if x.shape != (max(prog.n_states, 0),):
-            raise ValueError(f"x0 has {x.shape} states, the patch has {prog.n_states}")
-        x = x.copy()
-        xraw = x.copy()
-        ic = prog.initial_state(par)
-        mode = np.zeros(max(prog.n_states, 0), dtype=np.int64)
-        ev_n, ev_s, ev_mode = self._events(modes, dt)
-        ev = np.zeros(1, dtype=np.int64)
-        mem = np.zeros(len(prog.block_names))
-        work = kernel.workspace(a, len(prog.net_names), prog.n_states, tab.stages)
-        v = work[0]
-        for net, volts in E.BUILTIN_NETS.items():
-            v[prog.net_index[net]] = volts
-        na = len(a.amps)
-        ov_first, ov_peak, ov_steps = np.full(na, -1.0), np.zeros(na), np.zeros(na, dtype=np.int64)
-        row = np.zeros(1, dtype=np.int64)
-        err = np.zeros(1)
-        if engine == "numba":
-            step_fn = kernel.run
-        elif engine == "oracle":
-            from .oracle import run as step_fn
-        else:
-            raise ValueError("engine is 'numba' or 'oracle'")
-        chunk = max(1, min(n_steps, 20000 if engine == "numba" else 500))
+            raise SettingError(f"x0 has {x.shape} states, the patch has {prog.n_states}")
+        r = kernel.prepare(a, tab, len(prog.net_names), x.copy(), prog.initial_state(par),
+                           np.zeros(max(prog.n_states, 0), dtype=np.int64), events=self._events(modes, dt),
+                           record=[prog.net_index[n] for n in names], n_rows=n_steps // every + 1, every=every,
+                           builtin=self._builtin())
+        step_fn = ENGINES[engine]
+        chunk = max(1, min(n_steps, CHUNK_STEPS[engine]))
         started = time.perf_counter()
         show = progress
         n0, status = 0, kernel.OK
         while True:
             n1 = min(n0 + chunk, n_steps)
             final = n1 == n_steps
-            status, n_at = step_fn(a, x, xraw, mode, mem, ic, n0, n1, final, 0.0, dt, tab.A, tab.b, tab.c,
-                                   ev_n, ev_s, ev_mode, ev, every, rec_idx, rec_t, rec, row,
-                                   ov_first, ov_peak, ov_steps, halt_on_overload, work, err)
+            status, n_at = step_fn(r, n0, n1, final, 0.0, dt, halt_on_overload)
             if status != kernel.OK or final:
                 break
             n0 = n1
@@ -163,17 +149,20 @@ class Machine:
         if show:
             _progress(n_steps if status == kernel.OK else n_at, n_steps, time.perf_counter() - started, end=True)
         if status in (kernel.LOOP_DIVERGED, kernel.LOOP_SINGULAR):
-            raise LoopError(self._loop_message(status, int(work[4][3][0]), float(err[0])))
-        rows = int(row[0])
+            raise LoopError(self._loop_message(status, int(r.work.ws[3][0]), float(r.work.err[0])))
+        rows = int(r.recorder.row[0])
+        latch = r.latch
         overloads = []
-        for q in range(na):
-            if ov_first[q] >= 0:
+        for q in range(len(a.amps)):
+            if latch.first[q] >= 0:
                 b = self.patch.blocks[prog.block_names[a.amps[q]]]
-                overloads.append(Overload(b.name, b.kind.name, b.sheet, float(ov_first[q]),
-                                          float(ov_peak[q]), float(ov_steps[q]) * dt))
-        meta = {n: (self.patch.nets[n].quantity, self.patch.nets[n].unit, self.patch.nets[n].scale) for n in names}
-        self.last_state = x.copy()
-        return Recording(t=rec_t[:rows].copy(), data=rec[:rows].copy(), nets=meta, overloads=overloads,
+                overloads.append(Overload(b.name, b.kind.name, b.sheet, float(latch.first[q]),
+                                          float(latch.peak[q]), float(latch.steps[q]) * dt))
+        meta = {n: NetInfo(self.patch.nets[n].quantity, self.patch.nets[n].unit, self.patch.nets[n].scale)
+                for n in names}
+        self.last_state = r.state.x.copy()
+        return Recording(t=r.recorder.t[:rows].copy(), data=r.recorder.data[:rows].copy(), nets=meta,
+                         overloads=overloads,
                          status="completed" if status == kernel.OK else f"halted at first overload, t = {n_at * dt:g} s",
                          dt=dt, method=tab.name)
 
@@ -187,28 +176,22 @@ class Machine:
         par = self.par.copy()
         for k, val in (set or {}).items():
             self.set(k, val, par)
-        a = prog.arrays._replace(par=par)
+        if mode not in E.MODES:
+            raise SettingError(f"mode {mode!r}: choose IC, OP or HOLD")
         x = prog.initial_state(par) if x is None else np.asarray(x, dtype=float).copy()
-        tab = _method("euler")
-        work = kernel.workspace(a, len(prog.net_names), prog.n_states, tab.stages)
-        v, _dem, K, _xs, ws = work
-        for net, volts in E.BUILTIN_NETS.items():
-            v[prog.net_index[net]] = volts
-        modes = np.full(max(prog.n_states, 0), MODES[mode], dtype=np.int64)
-        mem = np.zeros(len(prog.block_names))
-        na = len(a.amps)
-        none = np.zeros(0, dtype=np.int64)
         # one commit (a run of no steps), with the state as the ICs so that IC mode holds it
-        status, _n = kernel.run(a, x, x.copy(), modes, mem, x.copy(), 0, 0, True, t, 1.0, tab.A, tab.b, tab.c,
-                                none, none, none, np.zeros(1, dtype=np.int64), 1, none, np.zeros(1), np.zeros((1, 0)),
-                                np.zeros(1, dtype=np.int64), np.full(na, -1.0), np.zeros(na), np.zeros(na, dtype=np.int64),
-                                False, work, np.zeros(1))
+        r = kernel.prepare(prog.arrays._replace(par=par), _method("euler"), len(prog.net_names), x, x.copy(),
+                           np.full(max(prog.n_states, 0), E.MODES[mode], dtype=np.int64), builtin=self._builtin())
+        status, _n = kernel.run(r, 0, 0, True, t, 1.0, False)
         if status != kernel.OK:
-            raise LoopError(self._loop_message(status, int(ws[3][0]), t))
-        self.last_derivatives = K[0][:prog.n_states].copy()
-        return {n: float(v[i]) for i, n in enumerate(prog.net_names)}
+            raise LoopError(self._loop_message(status, int(r.work.ws[3][0]), t))
+        self.last_derivatives = r.work.K[0][:prog.n_states].copy()
+        return {n: float(r.work.v[i]) for i, n in enumerate(prog.net_names)}
 
     # ------------------------------------------------------------------ helpers
+    def _builtin(self):
+        return [(self.program.net_index[net], volts) for net, volts in E.BUILTIN_NETS.items()]
+
     def _events(self, modes, dt):
         ev = []
         for item in modes or ():
@@ -217,23 +200,23 @@ class Machine:
                 who = None
             else:
                 t, m, who = item
-            if m not in MODES:
-                raise ValueError(f"mode {m!r}: choose IC, OP or HOLD")
+            if m not in E.MODES:
+                raise SettingError(f"mode {m!r}: choose IC, OP or HOLD")
             n = int(round(float(t) / dt))
             if who is None:
-                ev.append((n, -1, MODES[m]))
+                ev.append((n, -1, E.MODES[m]))
             else:
                 for name in ([who] if isinstance(who, str) else who):
                     if name not in self.program.state_of or self.patch.blocks[name].kind.opcode != E.INTEGRATOR:
-                        raise KeyError(f"mode switch names {name!r}, which is not an integrator")
-                    ev.append((n, self.program.state_of[name], MODES[m]))
+                        raise SettingError(f"mode switch names {name!r}, which is not an integrator")
+                    ev.append((n, self.program.state_of[name], E.MODES[m]))
         ev.sort(key=lambda e: e[0])
         arr = np.array(ev, dtype=np.int64).reshape(-1, 3)
         return arr[:, 0].copy(), arr[:, 1].copy(), arr[:, 2].copy()
 
     def _loop_message(self, status, j, t):
         body, tears = self.program.loops[j]
-        why = "did not settle to 1e-9 V in 50 iterations" if status == kernel.LOOP_DIVERGED else \
+        why = f"did not settle to {E.LOOP_TOL:g} V in {E.LOOP_MAXIT} iterations" if status == kernel.LOOP_DIVERGED else \
             "has a singular Jacobian (the loop gain is zero: dividing by zero?)"
         b = self.patch.blocks[tears[0]]
         return f"{b.file}:{b.line}: loop {' -> '.join(body)} (high-gain {', '.join(tears)}) {why} at t = {t:g} s"

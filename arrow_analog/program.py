@@ -10,22 +10,28 @@ Per block ``i`` (what the bookkeeping needs: states, overloads, parameters):
 =========  ===========================================================
 ``op``     the kind's opcode (:mod:`arrow_analog.elements`)
 ``out``    output net index
-``in0``    first term of the block's inputs in ``in_net``/``in_gain``
-``in1``    one past its last term
-``p0``     first parameter slot in ``par`` (the kind's params, in order,
-           then derived slots: a pot's loaded fraction, a card's β)
-``st``     state index (integrator; servo position, velocity), or -1
-``aux``    table start (card, input), control net (integrator)
+``in0``    first of the block's record inputs in ``in_net``/``in_gain``
+``in1``    one past its last
+``p0``     first parameter slot in ``par``: the kind's params in order,
+           then its derived slots (a pot's loaded fraction, a card's β,
+           an input's sine constants), each named by the kind
+           (``par[p0 + E.POT_FRACTION]``)
+``st``     first state index (integrator; servo position, velocity), or none
+``aux``    table start (card, input), control net (integrator), second
+           output (resolver)
 ``aux2``   table length (card, input), control mode (integrator)
 =========  ===========================================================
 
+A block's record inputs are its kind's input ports in order: a summing
+port's terms, a net port's net (or its default), a servo port's shaft.
+
 The *patch program* ``code`` is what the kernel reads at every evaluation:
-one record per block, in the order the blocks settle, ``op | n << 8, out,
-p0, block, aux, aux2`` followed by the block's n input nets (a card's or
-resolver's shaft last; a resolver's second output in ``aux``).  The gains of
-summing inputs follow one another in ``gain``.  A loop's body lies between
-a LOOP_OPEN and a LOOP_CLOSE record whose ``aux`` is the loop's number j;
-its tear variables (the high-gain amplifiers) are
+one record per block, in the order the blocks settle: a header of
+:data:`HDR` words (``HDR_OPN`` = op | n << 8, ``HDR_OUT``, ``HDR_P0``,
+``HDR_BLOCK``, ``HDR_AUX``, ``HDR_AUX2``) followed by the block's n input
+nets.  The gains of summing inputs follow one another in ``gain``.  A loop's
+body lies between a LOOP_OPEN and a LOOP_CLOSE record whose ``aux`` is the
+loop's number j; its tear variables (the high-gain amplifiers) are
 ``loop_tear[lt0[j]:lt0[j+1]]``.
 
 ``commit_run`` = ``(pc0, pc1, pf0)`` is the whole patch, settled at each
@@ -38,6 +44,7 @@ it.
 """
 from __future__ import annotations
 
+import difflib
 import math
 from collections import namedtuple
 from dataclasses import dataclass
@@ -46,9 +53,11 @@ import networkx as nx
 import numpy as np
 
 from . import elements as E
+from .cards import load_cards
+from .errors import PatchError, Problem, SettingError
 from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
-from .netlist import Patch, PatchError, Problem
-from .signals import signal_points, signal_problem, sine_parameters
+from .netlist import Patch
+from .signals import signal_problem
 
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
@@ -57,15 +66,13 @@ Arrays = namedtuple("Arrays", [
     "integ", "servos", "amps", "amp_int",
 ])
 
-#: ints in a record's header in ``code``: op | n << 8, out, p0, block, aux, aux2 (then n input nets)
+#: the words of a record's header in ``code``, then its n input nets
+HDR_OPN, HDR_OUT, HDR_P0, HDR_BLOCK, HDR_AUX, HDR_AUX2 = range(6)
 HDR = 6
 #: "none" in ``code``, whose entries are unsigned (an unsigned index needs no wrap-around test)
 NONE = 0xFFFFFFFF
 #: the records around a loop's body in ``code`` (``aux`` = the loop's number); not element kinds
 LOOP_OPEN, LOOP_CLOSE = 254, 255
-
-OP, HOLD, IC = 0, 1, 2
-MODES = {"OP": OP, "HOLD": HOLD, "IC": IC}
 
 
 @dataclass
@@ -80,37 +87,102 @@ class Program:
     block_names: list
     state_of: dict           # integrator/servo name -> first state index
     n_states: int
-    x0: np.ndarray           # initial state (integrator ICs, servo positions)
+    x0: np.ndarray           # initial state (integrator ICs, servos at rest)
     loops: list              # [(body names, tear names)]
     order_names: list
+    context: "Context" = None
 
     def param_slot(self, block: str, param: str) -> int:
-        """The ``par`` index of ``block.param``; KeyError with a clear message if none."""
+        """The ``par`` index of ``block.param``; :class:`SettingError` naming what there is if none."""
         if block not in self.block_index:
-            raise KeyError(f"no block {block!r}")
+            close = difflib.get_close_matches(block, self.block_names, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise SettingError(f"no block {block!r}{hint}")
         b = self.patch.blocks[block]
         if param not in b.kind.param_index:
             have = ", ".join(p.name for p in b.kind.params) or "none"
-            raise KeyError(f"{block} ({b.kind.name}) has no parameter {param!r} (it has: {have})")
-        return int(self.arrays.p0[self.block_index[block]]) + b.kind.param_index[param]
+            raise SettingError(f"{block} ({b.kind.name}) has no parameter {param!r} (it has: {have})")
+        return int(self.arrays.p0[self.block_index[block]]) + b.kind.slot(param)
 
     def set_param(self, par: np.ndarray, block: str, param: str, value: float) -> None:
-        """Set ``block.param`` in a parameter vector, checking its range and derived slots."""
-        b = self.patch.blocks.get(block)
+        """Set ``block.param`` in a parameter vector, checking it and refilling the derived slots."""
         slot = self.param_slot(block, param)
+        b = self.patch.blocks[block]
         p = b.kind.param(param)
+        if not p.settable:
+            raise SettingError(f"{block}.{param} is fixed when the patch is loaded "
+                               f"(it scales the input resistors); change it in the patch")
+        if not math.isfinite(value):
+            raise SettingError(f"{block}.{param} = {value} is not a finite number")
         if not p.lo <= value <= p.hi:
-            raise ValueError(f"{block}.{param} = {value:g} is outside [{p.lo:g}, {p.hi:g}]")
+            raise SettingError(f"{block}.{param} = {value:g} is outside [{p.lo:g}, {p.hi:g}]")
         par[slot] = value
-        _derive(b, par, int(self.arrays.p0[self.block_index[block]]), self)
+        if b.kind.derive:
+            b.kind.derive(b, par, int(self.arrays.p0[self.block_index[block]]), self.context)
 
     def initial_state(self, par: np.ndarray) -> np.ndarray:
         """Integrator states at their ICs (under ``par``), servos at rest at 0."""
         x = self.x0.copy()
         a = self.arrays
         for i in a.integ:
-            x[a.st[i]] = par[a.p0[i]]
+            x[a.st[i]] = par[a.p0[i] + E.INTEGRATOR_IC]
         return x
+
+
+class Context:
+    """The compiler's view of a patch, as the kinds' layout hooks see it (:class:`arrow_analog.elements.Kind`)."""
+
+    def __init__(self, patch: Patch, net_index: dict, cards, overlay: dict):
+        self.patch = patch
+        self._net_index = net_index
+        self._cards = cards or {}
+        self._overlay = overlay
+        self._conductance = {}
+        for other in patch.blocks.values():      # the amplifier input resistors each net feeds, in parallel
+            if other.kind.amplifier:
+                numerator = other.kind.resistor_numerator(other.params)
+                for net, gain in other.sums.get("in", ()):
+                    self._conductance[net] = self._conductance.get(net, 0.0) + abs(gain) / numerator
+
+    def net(self, name: str) -> int:
+        return self._net_index[name]
+
+    def scale(self, name: str) -> float:
+        return self.patch.nets[name].scale
+
+    def shaft(self, b) -> int:
+        """The net of the servo shaft a block is ganged on."""
+        return self._net_index[self.patch.blocks[b.servo].outs["out"]]
+
+    def shaft_scale(self, b) -> float:
+        return self.patch.nets[self.patch.blocks[b.servo].outs["out"]].scale
+
+    def card(self, n):
+        return self._cards.get(n)
+
+    def options(self, b) -> dict:
+        """A block's options, with the run's overlay (a scenario's input signals) on top."""
+        return {**b.options, **self._overlay.get(b.name, {})}
+
+    def load_conductance(self, net: str) -> float:
+        """1/R of the amplifier inputs a net feeds, in parallel (1/MΩ): what loads a pot's wiper."""
+        return self._conductance.get(net, 0.0)
+
+
+def _record_inputs(b, ctx: Context) -> list:
+    """A block's record inputs, (net index, gain), in its kind's port order: sums, nets, shafts."""
+    terms = []
+    for port in b.kind.inputs:
+        if port.kind == "sum":
+            terms.extend((ctx.net(net), gain) for net, gain in b.sums.get(port.name, ()))
+        elif port.kind == "servo":
+            if b.servo is not None:
+                terms.append((ctx.shaft(b), 1.0))
+        elif port.record:
+            net = b.nets.get(port.name, port.default)
+            if net is not None:
+                terms.append((ctx.net(net), 1.0))
+    return terms
 
 
 def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Program:
@@ -122,13 +194,16 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
     elements, ``{block: {"signal": ..., "units": "volts" | "eng"}}`` (a
     scenario's pilot inputs, say): the patch itself is not changed.
     Raises :class:`PatchError` with every problem.
+
+    Every kind is laid out the same way, by what its :class:`~arrow_analog.elements.Kind`
+    says: its record inputs in port order, its parameters and derived slots,
+    its table, its ``aux`` words and its states.
     """
     g = patch_graph(patch)
     validate(g)
     overlay = dict(inputs or {})
     _check_overlay(patch, overlay)
     if cards is None and any("card" in b.options for b in patch.blocks.values()):
-        from .cards import load_cards
         cards = load_cards(patch.card_set or "cg29")
     order = evaluation_order(g)
 
@@ -141,80 +216,41 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
     block_names = list(patch.blocks)
     block_index = {n: i for i, n in enumerate(block_names)}
     nb = len(block_names)
+    ctx = Context(patch, net_index, cards, overlay)
 
-    cols = {c: np.full(nb, -1, dtype=np.int64) for c in
-            ("op", "out", "out2", "in0", "in1", "p0", "shaft", "st", "aux", "aux2")}
+    cols = {c: np.full(nb, -1, dtype=np.int64) for c in ("op", "out", "in0", "in1", "p0", "st", "aux", "aux2")}
     in_net, in_gain, par, tab_x, tab_y = [], [], [], [], []
     state_of, x0 = {}, []
     problems = []
-
     for i, name in enumerate(block_names):
         b = patch.blocks[name]
         k = b.kind
         cols["op"][i] = k.opcode
-        outs = [b.outs[p.name] for p in k.outputs]
-        cols["out"][i] = net_index[outs[0]] if outs else -1
-        if len(outs) > 1:
-            cols["out2"][i] = net_index[outs[1]]
-        if b.servo is not None:
-            cols["shaft"][i] = net_index[patch.blocks[b.servo].outs["out"]]
-        # inputs: sum terms, then single-net ports in the kind's order
+        cols["out"][i] = net_index[b.outs[k.outputs[0].name]] if k.outputs else -1
         cols["in0"][i] = len(in_net)
-        for port in k.inputs:
-            if port.kind == "sum":
-                for net, gain in b.sums.get(port.name, ()):
-                    in_net.append(net_index[net])
-                    in_gain.append(gain)
-            elif port.kind == "servo" and k.opcode == E.MULTIPLIER:
-                if b.servo is not None:
-                    in_net.append(int(cols["shaft"][i]))
-                    in_gain.append(1.0)
-            elif port.kind == "net" and port.name != "control":
-                if port.name in b.nets:
-                    in_net.append(net_index[b.nets[port.name]])
-                    in_gain.append(1.0)
-                elif k.opcode == E.RESOLVER and port.name == "y":
-                    in_net.append(net_index["gnd"])
-                    in_gain.append(1.0)
+        for net, gain in _record_inputs(b, ctx):
+            in_net.append(net)
+            in_gain.append(gain)
         cols["in1"][i] = len(in_net)
-        # parameters, then derived slots
         cols["p0"][i] = len(par)
         par.extend(b.params[p.name] for p in k.params)
-        if k.opcode == E.POT:
-            par.append(0.0)      # loaded fraction
-        elif k.opcode == E.CARD:
-            par.append(0.0)      # β of the loading law (0: ideal)
-        elif k.opcode == E.INPUT:
-            opts = {**b.options, **overlay.get(name, {})}
-            sig = opts["signal"]
-            scale = patch.nets[b.outs["out"]].scale if opts.get("units") == "eng" else 1.0
-            if "sine" in sig:
-                par.extend(sine_parameters(sig, scale))
-            else:
-                pts = signal_points(sig, scale)
-                cols["aux"][i], cols["aux2"][i] = len(tab_x), len(pts)
-                tab_x.extend(p[0] for p in pts)
-                tab_y.extend(p[1] for p in pts)
-        if k.opcode == E.CARD:
-            taps, fracs, prob = _card_table(b, patch, cards)
-            if prob:
-                problems.append(Problem(b.file, b.line, b.name, prob))
-                continue
-            cols["aux"][i], cols["aux2"][i] = len(tab_x), len(taps)
-            tab_x.extend(taps)
-            tab_y.extend(fracs)
-        # states
-        if k.opcode == E.INTEGRATOR:
+        par.extend(0.0 for _ in k.derived)
+        try:
+            table = k.table(b, ctx) if k.table else None
+        except ValueError as e:
+            problems.append(Problem(b.file, b.line, b.name, str(e)))
+            continue
+        if table is not None:
+            cols["aux"][i], cols["aux2"][i] = len(tab_x), len(table[0])
+            tab_x.extend(table[0])
+            tab_y.extend(table[1])
+        elif k.aux:
+            cols["aux"][i], cols["aux2"][i] = k.aux(b, ctx)
+        states = k.initial_states(b)
+        if states:
             cols["st"][i] = len(x0)
             state_of[name] = len(x0)
-            x0.append(b.params["ic"])
-            if "control" in b.nets:
-                cols["aux"][i] = net_index[b.nets["control"]]
-                cols["aux2"][i] = MODES[b.options.get("control_mode", "HOLD")]
-        elif k.opcode == E.SERVO and b.params["wn"] > 0:
-            cols["st"][i] = len(x0)
-            state_of[name] = len(x0)
-            x0.extend([0.0, 0.0])
+            x0.extend(states)
     if problems:
         raise PatchError(problems)
 
@@ -223,18 +259,21 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
     code, gains, tears, lt0, loops, order_names = [], [], [], [0], [], []
 
     def emit(i):
-        """Append block i's record: header, input nets; its summing gains to ``gains``."""
+        """Append block i's record (header, then its input nets) and its summing gains to ``gains``."""
         k0, k1 = int(cols["in0"][i]), int(cols["in1"][i])
-        aux, aux2 = int(cols["aux"][i]), int(cols["aux2"][i])
         nets = [int(n) for n in in_net[k0:k1]]
-        op = int(cols["op"][i])
-        if op in (E.CARD, E.RESOLVER):
-            nets.append(int(cols["shaft"][i]))
-        if op == E.RESOLVER:
-            aux = int(cols["out2"][i])
-        if op in (E.SUMMER, E.SERVO, E.HIGHGAIN):
+        if any(port.kind == "sum" for port in patch.blocks[block_names[i]].kind.inputs):
             gains.extend(in_gain[k0:k1])
-        code.extend([op | (len(nets) << 8), int(cols["out"][i]), int(cols["p0"][i]), i, aux, aux2] + nets)
+        header = [0] * HDR
+        header[HDR_OPN] = int(cols["op"][i]) | (len(nets) << 8)
+        header[HDR_OUT], header[HDR_P0], header[HDR_BLOCK] = int(cols["out"][i]), int(cols["p0"][i]), i
+        header[HDR_AUX], header[HDR_AUX2] = int(cols["aux"][i]), int(cols["aux2"][i])
+        code.extend(header + nets)
+
+    def loop_record(op, j):
+        header = [-1] * HDR
+        header[HDR_OPN], header[HDR_AUX], header[HDR_AUX2] = op, j, 0
+        return header
 
     def emit_program(keep):
         """The records of the blocks (and loops) ``keep`` admits, in order; returns (pc0, pc1, pf0)."""
@@ -242,10 +281,10 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
         for item in order:
             if isinstance(item, tuple):
                 if keep(item[1][0]):     # a loop lies wholly in the cone or wholly outside it
-                    code.extend([LOOP_OPEN, -1, -1, -1, j, 0])
+                    code.extend(loop_record(LOOP_OPEN, j))
                     for n in item[1]:
                         emit(block_index[n])
-                    code.extend([LOOP_CLOSE, -1, -1, -1, j, 0])
+                    code.extend(loop_record(LOOP_CLOSE, j))
                 j += 1
             elif not g.nodes[item]["stateful"] and keep(item):
                 emit(block_index[item])
@@ -265,29 +304,38 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
     stage_run = emit_program(lambda name: name in cone)
 
     amps = [i for i, n in enumerate(block_names) if patch.blocks[n].kind.amplifier]
-    i64 = lambda xs: np.asarray(xs, dtype=np.int64)  # noqa: E731
-    f64 = lambda xs: np.asarray(xs, dtype=np.float64)  # noqa: E731
-    u32 = lambda xs: np.asarray(xs, dtype=np.uint32)  # noqa: E731  (indices that are never "none")
+    integ = [i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]
     servos = [i for i in range(nb) if cols["op"][i] == E.SERVO and cols["st"][i] >= 0]
     for c in ("out", "in0", "in1", "p0", "st"):
-        cols[c] = u32([v if v >= 0 else NONE for v in cols[c]])
+        cols[c] = _u32([v if v >= 0 else NONE for v in cols[c]])
     arrays = Arrays(
-        **{c: v for c, v in cols.items() if c not in ("shaft", "out2")},
-        in_net=u32(in_net), in_gain=f64(in_gain), par=f64(par), tab_x=f64(tab_x), tab_y=f64(tab_y),
-        code=np.asarray([c if c >= 0 else NONE for c in code], dtype=np.uint32), gain=f64(gains),
-        commit_run=i64(commit_run), stage_run=i64(stage_run), loop_tear=i64(tears), lt0=i64(lt0),
-        integ=u32([i for i in range(nb) if cols["op"][i] == E.INTEGRATOR]),
-        servos=u32(servos),
-        amps=u32(amps),
-        amp_int=i64([1 if cols["op"][i] == E.INTEGRATOR else 0 for i in amps]),
+        **cols,
+        in_net=_u32(in_net), in_gain=_f64(in_gain), par=_f64(par), tab_x=_f64(tab_x), tab_y=_f64(tab_y),
+        code=_u32([c if c >= 0 else NONE for c in code]), gain=_f64(gains),
+        commit_run=_i64(commit_run), stage_run=_i64(stage_run), loop_tear=_i64(tears), lt0=_i64(lt0),
+        integ=_u32(integ), servos=_u32(servos), amps=_u32(amps),
+        amp_int=_i64([1 if cols["op"][i] == E.INTEGRATOR else 0 for i in amps]),
     )
     prog = Program(arrays=arrays, patch=patch, net_index=net_index, net_names=net_names,
                    block_index=block_index, block_names=block_names, state_of=state_of,
-                   n_states=len(x0), x0=f64(x0), loops=loops, order_names=order_names)
+                   n_states=len(x0), x0=_f64(x0), loops=loops, order_names=order_names, context=ctx)
     for name in block_names:
         b = patch.blocks[name]
-        _derive(b, arrays.par, int(arrays.p0[block_index[name]]), prog)
+        if b.kind.derive:
+            b.kind.derive(b, arrays.par, int(arrays.p0[block_index[name]]), ctx)
     return prog
+
+
+def _i64(xs):
+    return np.asarray(xs, dtype=np.int64)
+
+
+def _f64(xs):
+    return np.asarray(xs, dtype=np.float64)
+
+
+def _u32(xs):
+    return np.asarray(xs, dtype=np.uint32)
 
 
 def _check_overlay(patch: Patch, overlay: dict) -> None:
@@ -334,65 +382,3 @@ def derivative_cone(g) -> set:
         if d["stateful"]:
             cone |= nx.ancestors(h, n)
     return {n for n in cone if not g.nodes[n]["stateful"]}
-
-
-def _card_table(b, patch: Patch, cards):
-    """Tap positions (shaft volts) and fractions of a card block, or a problem."""
-    shaft_net = patch.nets[patch.blocks[b.servo].outs["out"]]
-    if "card" in b.options:
-        n = b.options["card"]
-        card = (cards or {}).get(n)
-        if card is None:
-            return None, None, f"card {n} is not in the card set"
-        if card.blank:
-            return None, None, f"card {n} is blank in the card set"
-        taps, fracs = list(card.taps), list(card.fractions)
-    else:
-        taps, fracs = b.options["taps"], b.options["values"]
-    volts = [float(t) * shaft_net.scale for t in taps]
-    if shaft_net.scale < 0:       # a shaft scaled negatively turns the other way
-        volts, fracs = volts[::-1], fracs[::-1]
-    if any(not -1.0 - 1e-12 <= f <= 1.0 + 1e-12 for f in fracs):
-        return None, None, "a tap fraction lies outside ±1"
-    return volts, [float(f) for f in fracs], None
-
-
-def _load_beta(b, prog: Program, par, p0) -> float:
-    """β = load / r_pot of a pot or card, the load found from the patch when not given."""
-    k = b.kind
-    r_pot = par[p0 + k.param_index["r_pot"]]
-    if r_pot <= 0.0:
-        return math.inf
-    load = par[p0 + k.param_index["load"]]
-    if load <= 0.0:
-        # the amplifier inputs this output feeds, in parallel (gain N = 1/R for R_f = 1 MΩ)
-        net = b.outs["out"]
-        conductance = 0.0
-        for other in prog.patch.blocks.values():
-            if other.kind.opcode in (E.SUMMER, E.INTEGRATOR, E.HIGHGAIN):
-                rf = other.params.get("rf", 1.0)
-                c = other.params.get("c", 1.0)
-                per_r = rf if other.kind.opcode == E.SUMMER else (1.0 / c if other.kind.opcode == E.INTEGRATOR else 1.0)
-                conductance += sum(abs(gn) / per_r for n, gn in other.sums.get("in", ()) if n == net)
-        if conductance == 0.0:
-            return math.inf
-        load = 1.0 / conductance
-    return load / r_pot
-
-
-def _derive(b, par, p0, prog: Program) -> None:
-    """Fill a block's derived parameter slots from its parameters."""
-    k = b.kind
-    if k.opcode == E.POT:
-        beta = _load_beta(b, prog, par, p0)
-        par[p0 + len(k.params)] = E.loaded_fraction(par[p0], beta)
-    elif k.opcode == E.CARD:
-        beta = _load_beta(b, prog, par, p0)
-        par[p0 + len(k.params)] = 0.0 if math.isinf(beta) else beta
-
-
-def build(path_or_patch, cards=None) -> Program:
-    """Load (if a path) and compile."""
-    from .netlist import load_patch
-    patch = path_or_patch if isinstance(path_or_patch, Patch) else load_patch(path_or_patch)
-    return compile_patch(patch, cards)

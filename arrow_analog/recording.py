@@ -2,7 +2,7 @@
 
 >>> import numpy as np
 >>> r = Recording(t=np.array([0.0, 1.0]), data=np.array([[40.0], [20.0]]),
-...               nets={"40M": ("Mach", "1", 40.0)})
+...               nets={"40M": NetInfo("Mach", "1", 40.0)})
 >>> r.eng("40M")
 array([1. , 0.5])
 >>> print(r.overload_report())
@@ -15,8 +15,19 @@ import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
+
+from .plots import strip_chart_figure
+
+
+class NetInfo(NamedTuple):
+    """What a recorded net stands for: ``scale`` volts per ``unit`` of ``quantity``."""
+
+    quantity: str
+    unit: str
+    scale: float
 
 
 @dataclass(frozen=True)
@@ -35,8 +46,8 @@ class Overload:
 class Recording:
     """What the recorder drew: ``t`` and one column of volts per recorded net.
 
-    ``nets`` maps each recorded net, in column order, to (quantity, unit,
-    scale in volts per unit).  ``status`` is 'completed', or why the run
+    ``nets`` maps each recorded net, in column order, to its
+    :class:`NetInfo` (quantity, unit, scale in volts per unit).  ``status`` is 'completed', or why the run
     stopped early ('halted at first overload').
     """
 
@@ -47,6 +58,9 @@ class Recording:
     status: str = "completed"
     dt: float = 0.0
     method: str = ""
+
+    def __post_init__(self):
+        self.nets = {n: NetInfo(*info) for n, info in self.nets.items()}
 
     def _col(self, net: str) -> int:
         try:
@@ -60,19 +74,36 @@ class Recording:
 
     def eng(self, net: str) -> np.ndarray:
         """The net's trace in engineering units (volts / scale)."""
-        return self.volts(net) / self.nets[net][2]
-
-    def unit(self, net: str) -> str:
-        return self.nets[net][1]
-
-    def final(self) -> dict:
-        """Each net's last value in volts."""
-        return {n: float(self.data[-1, i]) for i, n in enumerate(self.nets)} if len(self.t) else {}
+        return self.volts(net) / self.nets[net].scale
 
     def peaks(self) -> dict:
         """Each net's peak |V| over the run."""
         return {n: float(np.max(np.abs(self.data[:, i]))) if len(self.t) else 0.0
                 for i, n in enumerate(self.nets)}
+
+    def plot(self, nets=None, title: str = "", overloaded=()):
+        """A strip chart of the recorded nets (default: the first eight), as a matplotlib Figure."""
+        return strip_chart_figure(self, nets, title=title, overloaded=overloaded)
+
+    def to_pandas(self, units: str = "eng"):
+        """The traces as a :class:`pandas.DataFrame` indexed by t, one column per net.
+
+        ``units="eng"`` (default) gives each column in its quantity's
+        engineering units, ``"volts"`` in machine volts; ``df.attrs["nets"]``
+        keeps each net's :class:`NetInfo`.  Needs pandas (``pip install
+        'arrow_analog[pandas]'``).
+        """
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError("Recording.to_pandas needs pandas: pip install 'arrow_analog[pandas]'") from None
+        if units not in ("eng", "volts"):
+            raise ValueError(f"units is 'eng' or 'volts', not {units!r}")
+        cols = {n: (self.eng(n) if units == "eng" else self.volts(n)) for n in self.nets}
+        df = pd.DataFrame(cols, index=pd.Index(self.t, name="t [s]"))
+        df.attrs["nets"] = dict(self.nets)
+        df.attrs["units"] = units
+        return df
 
     def overload_report(self) -> str:
         """One readable block: which amplifiers overloaded, when, how far, how long."""
@@ -92,10 +123,16 @@ class Recording:
         path = Path(path)
         if path.exists() and not overwrite:
             raise FileExistsError(f"{path} exists; not overwritten")
-        if path.suffix.lower() == ".csv":
-            self.to_csv(path)
-        else:
-            self.to_npz(path)
+        tmp = path.with_name(f".{path.name}.part")       # whole or not at all: renamed only when written
+        try:
+            if path.suffix.lower() == ".csv":
+                self.to_csv(tmp)
+            else:
+                self.to_npz(tmp)
+            os.replace(tmp, path)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
         return path
 
     def to_csv(self, path) -> None:
@@ -121,7 +158,7 @@ class Recording:
     def load(cls, path) -> "Recording":
         """Read a recording written by :meth:`to_npz`."""
         with np.load(path, allow_pickle=False) as z:
-            nets = {str(n): (str(m[0]), str(m[1]), float(m[2])) for n, m in zip(z["names"], z["meta"])}
+            nets = {str(n): NetInfo(str(m[0]), str(m[1]), float(m[2])) for n, m in zip(z["names"], z["meta"])}
             ovs = [Overload(str(o[0]), str(o[1]), str(o[2]), float(o[3]), float(o[4]), float(o[5]))
                    for o in z["overloads"]]
             return cls(t=z["t"], data=z["data"], nets=nets, overloads=ovs, status=str(z["status"]),

@@ -10,7 +10,8 @@ import pytest
 import yaml
 
 from arrow_analog import cards as cards_module
-from arrow_analog.cards import (ALTITUDE_TAPS_FT, MACH_TAPS, CardError, card_summary, draw_cards,
+from arrow_analog.plots import draw_cards
+from arrow_analog.cards import (ALTITUDE_TAPS_FT, MACH_TAPS, CardError, card_summary,
                                 load_cards, parse_scale, parse_value)
 
 ROOT = Path(__file__).resolve().parent.parent
