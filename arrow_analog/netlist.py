@@ -46,7 +46,6 @@ import yaml
 
 from .elements import BUILTIN_NETS, KINDS, MACHINE_UNIT, Kind
 from .errors import PatchError, Problem
-from .signals import signal_problem
 
 
 # --------------------------------------------------------------------------- data
@@ -392,9 +391,7 @@ def _read_sum(value, kind, params, problems, where):
     if not value:
         problems.append(Problem(*where, "no inputs"))
         return None
-    rf = params.get("rf", 1.0)
-    c = params.get("c", 1.0)
-    per_r = rf if kind.name == "summer" else (1.0 / c if kind.name == "integrator" else 1.0)
+    per_r = kind.resistor_numerator(params)
     terms = []
     for net, g in value:
         net = str(net)
@@ -420,48 +417,9 @@ def _read_sum(value, kind, params, problems, where):
 
 
 def _check_options(b: Block, raw, problems):
-    where = (b.file, b.line, b.name)
-    k = b.kind.name
-    if k == "multiplier":
-        if ("x" in b.nets) == (b.servo is not None):
-            problems.append(Problem(*where, "give exactly one of x (electronic) or servo (servo multiplier)"))
-    if k == "card":
-        has_card = "card" in b.options
-        has_table = "taps" in b.options or "values" in b.options
-        if has_card == has_table:
-            problems.append(Problem(*where, "give either card: N, or taps and values"))
-        elif has_card:
-            n = b.options["card"]
-            if isinstance(n, bool) or not isinstance(n, int):
-                problems.append(Problem(*where, f"card must be a card number, not {n!r}"))
-        else:
-            taps, values = b.options.get("taps"), b.options.get("values")
-            ok = all(isinstance(s, list) and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in s)
-                     for s in (taps, values))
-            if not ok:
-                problems.append(Problem(*where, "taps and values must be lists of numbers"))
-            elif len(taps) != len(values) or len(taps) < 2:
-                problems.append(Problem(*where, f"taps ({len(taps)}) and values ({len(values)}) "
-                                                "must be lists of the same length, at least 2"))
-            elif any(b2 <= a2 for a2, b2 in zip(taps, taps[1:])):
-                problems.append(Problem(*where, "taps must increase"))
-            elif any(abs(v) > 1.0 for v in values):
-                problems.append(Problem(*where, "a card's tap fractions must lie within ±1 "
-                                                "(a pot cannot exceed its excitation)"))
-    if k == "integrator":
-        mode = b.options.get("control_mode", "HOLD")
-        if mode not in ("HOLD", "IC"):
-            problems.append(Problem(*where, f"control_mode must be HOLD or IC, not {mode!r}"))
-        if "control_mode" in b.options and "control" not in b.nets:
-            problems.append(Problem(*where, "control_mode given but no control net"))
-    if k == "input":
-        sig = b.options.get("signal")
-        units = b.options.get("units", "volts")
-        if units not in ("volts", "eng"):
-            problems.append(Problem(*where, f"units must be volts or eng, not {units!r}"))
-        problem = signal_problem(sig)
-        if problem:
-            problems.append(Problem(*where, problem))
+    """The kind's own checks of a block (its ``Kind.check``)."""
+    for message in b.kind.problems(b):
+        problems.append(Problem(b.file, b.line, b.name, message))
 
 
 __all__ = ["Problem", "PatchError", "Net", "Block", "Patch", "load_patch", "loads", "build_patch",
