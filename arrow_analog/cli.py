@@ -1,4 +1,8 @@
-"""The ``arrow-analog`` command: run, check, kinds, cards, bench."""
+"""The ``arrow-analog`` command: run, check, kinds, cards, trim, modes, envelope, scaling, bench.
+
+Every error about what it was given is an :class:`~arrow_analog.errors.AnalogError`,
+printed as one line (or a ``file:line: element: message`` list), never a traceback.
+"""
 from __future__ import annotations
 
 import argparse

@@ -19,6 +19,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .elements import MACHINE_UNIT
 from .plots import strip_chart_figure
 
 
@@ -108,7 +109,7 @@ class Recording:
     def overload_report(self) -> str:
         """One readable block: which amplifiers overloaded, when, how far, how long."""
         if not self.overloads:
-            return "Overloads: none (every amplifier stayed within ±100 V)"
+            return f"Overloads: none (every amplifier stayed within ±{MACHINE_UNIT:g} V)"
         rows = [f"Overloads: {len(self.overloads)} amplifier{'s' if len(self.overloads) > 1 else ''}"
                 + (f" ({self.status})" if self.status != "completed" else ""),
                 f"  {'element':<14}{'kind':<12}{'sheet':<12}{'first (s)':>10}{'peak |V|':>10}{'over (s)':>10}"]
