@@ -39,7 +39,9 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 
 import yaml
@@ -181,9 +183,157 @@ def _parse_yaml(text: str, filename: str):
         raise PatchError([Problem(filename, None, None, f"YAML: {e}")]) from None
 
 
+# --------------------------------------------------------------------------- a net's scale from its name
+_SCALE_NAME = re.compile(r"""
+    (?P<sign>[-+])?
+    (?P<coef>\d+(?:\.\d+)?|\.\d+)?
+    (?P<quantity>[^-+./\d].*?)
+    (?:/(?P<div>\d+(?:\.\d+)?|\.\d+))?
+    """, re.X)
+#: a declared scale agrees with its name's when equal to this relative difference: a
+#: literal of ten significant figures standing for a ratio such as 5/57.3
+SCALE_AGREEMENT = 1e-9
+
+
+def named_scale(name: str) -> float | None:
+    """The scale, in volts per unit, that a report-style net name gives, or None.
+
+    The form is ``[sign][coefficient]<quantity>[/divisor]``; see the module
+    docstring.  The value is the exact ratio ``±coefficient/divisor`` of the
+    decimals as written, rounded once to a double, so it equals the decimal
+    a sheet would write for it (``1/400`` is exactly ``0.0025``).
+
+    >>> [named_scale(n) for n in ("2q", "-V/50", "h/800", "-4de2/50", "1010MPPCM", "-r", "5abMPP/57.3")]
+    [2.0, -0.02, 0.00125, -0.08, 1010.0, -1.0, 0.08726003490401396]
+    >>> [named_scale(n) for n in ("c84", "mach_shaft", "x", "P/P0", "2", "-")]
+    [None, None, None, None, None, None]
+    """
+    m = _SCALE_NAME.fullmatch(name)
+    if m is None or not (m["sign"] or m["coef"] or m["div"]) or not re.search("[A-Za-z]", m["quantity"]):
+        return None
+    value = Fraction(m["coef"] or 1) / Fraction(m["div"] or 1)
+    return float(-value if m["sign"] == "-" else value)
+
+
+def _scales_agree(declared: float, named: float) -> bool:
+    return declared == named or abs(declared - named) <= SCALE_AGREEMENT * abs(named)
+
+
+# --------------------------------------------------------------------------- numbers as a sheet writes them
+_TOKEN = re.compile(r"""\s*(?:
+    (?P<num>(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d*)?(?:[eE][-+]?\d{1,3})?|\.\d+(?:[eE][-+]?\d{1,3})?)
+  | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
+  | (?P<op>[-+*/×()])
+  )""", re.X)
+_TIMES = ("*", "×", "x")
+_MAX_DEPTH = 32
+
+
+def parse_ratio(text: str, constants: dict | None = None) -> Fraction:
+    """A number as a sheet writes it, exactly: ``"4.4/K_CM"``, ``"2 x 2.2 x 57.3/505"``, ``"1/1,116"``.
+
+    Decimals (thousands commas allowed, as the report prints them; an
+    exponent ``e-3``), the sheet's named ``constants`` (name -> Fraction),
+    ``+ - * x × /`` and parentheses.  ``x`` is the times sign when it stands
+    alone.  Hand-written, like :func:`arrow_analog.cards.parse_value`: nothing
+    is evaluated by Python, and a name that is not a declared constant is an
+    error.  The arithmetic is exact (fractions); the caller rounds once.
+
+    >>> parse_ratio("2 x 2.2 x 57.3/505") == Fraction(2 * 22 * 573, 10 * 10 * 505)
+    True
+    >>> float(parse_ratio("4.4/K_CM", {"K_CM": parse_ratio("505/57.3")})), float(parse_ratio("1/1,116")) == 1 / 1116
+    (0.49924752475247525, True)
+    >>> parse_ratio("__import__('os')")
+    Traceback (most recent call last):
+    ...
+    ValueError: unexpected "'" at column 12
+    """
+    if not isinstance(text, str):
+        raise ValueError(f"not a number: {text!r}")
+    constants = constants or {}
+    tokens = []
+    pos, end = 0, len(text.rstrip())
+    while pos < end:
+        m = _TOKEN.match(text, pos)
+        if m is None or m.end() == pos:
+            col = len(text) - len(text[pos:].lstrip()) + 1
+            raise ValueError(f"unexpected {text[col - 1]!r} at column {col}")
+        col = m.start(m.lastgroup) + 1
+        if m["num"]:
+            tokens.append(("num", Fraction(m["num"].replace(",", "")), col))
+        elif m["name"] == "x":
+            tokens.append(("op", "*", col))
+        elif m["name"]:
+            tokens.append(("name", m["name"], col))
+        else:
+            tokens.append(("op", "*" if m["op"] in _TIMES else m["op"], col))
+        pos = m.end()
+    if not tokens:
+        raise ValueError("empty")
+    value, i = _expression(tokens, 0, constants, 0)
+    if i < len(tokens):
+        raise ValueError(f"unexpected {_shown(tokens[i])} at column {tokens[i][2]}")
+    return value
+
+
+def _shown(token) -> str:
+    kind, v, _col = token
+    return repr(v) if kind != "num" else f"number {float(v):g}"
+
+
+def _expression(tokens, i, constants, depth):
+    """sum := product (('+' | '-') product)*"""
+    value, i = _product(tokens, i, constants, depth)
+    while i < len(tokens) and tokens[i][:2] in (("op", "+"), ("op", "-")):
+        op = tokens[i][1]
+        rhs, i = _product(tokens, i + 1, constants, depth)
+        value = value + rhs if op == "+" else value - rhs
+    return value, i
+
+
+def _product(tokens, i, constants, depth):
+    """product := factor (('*' | '/') factor)*"""
+    value, i = _factor(tokens, i, constants, depth)
+    while i < len(tokens) and tokens[i][:2] in (("op", "*"), ("op", "/")):
+        op, col = tokens[i][1], tokens[i][2]
+        rhs, i = _factor(tokens, i + 1, constants, depth)
+        if op == "/" and rhs == 0:
+            raise ValueError(f"division by zero at column {col}")
+        value = value * rhs if op == "*" else value / rhs
+    return value, i
+
+
+def _factor(tokens, i, constants, depth):
+    """factor := ('+' | '-')* (number | constant | '(' sum ')')"""
+    sign = 1
+    while i < len(tokens) and tokens[i][:2] in (("op", "+"), ("op", "-")):
+        sign = -sign if tokens[i][1] == "-" else sign
+        i += 1
+    if i >= len(tokens):
+        raise ValueError("ends where a number was expected")
+    kind, v, col = tokens[i]
+    if kind == "num":
+        return sign * v, i + 1
+    if kind == "name":
+        if v not in constants:
+            known = f" (did you mean {difflib.get_close_matches(v, list(constants), n=1)[0]!r}?)" \
+                if difflib.get_close_matches(v, list(constants), n=1) else ""
+            raise ValueError(f"{v!r} is not a constant of this sheet{known}")
+        return sign * constants[v], i + 1
+    if v == "(":
+        if depth >= _MAX_DEPTH:
+            raise ValueError(f"parentheses nested more than {_MAX_DEPTH} deep")
+        value, i = _expression(tokens, i + 1, constants, depth + 1)
+        if i >= len(tokens) or tokens[i][:2] != ("op", ")"):
+            raise ValueError(f"'(' at column {col} is not closed")
+        return sign * value, i + 1
+    raise ValueError(f"unexpected {v!r} at column {col}")
+
+
 # --------------------------------------------------------------------------- loading
-_SHEET_KEYS = {"sheet", "title", "card_set", "nets", "blocks", "notes"}
-_NET_KEYS = {"quantity", "unit", "scale", "note"}
+_SHEET_KEYS = {"sheet", "title", "card_set", "constants", "nets", "blocks", "notes"}
+_NET_KEYS = {"quantity", "unit", "scale", "scale_in_name", "note"}
+_CONSTANT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _COMMON_KEYS = {"name", "kind", "source", "note"}
 
 
@@ -248,13 +398,14 @@ def build_patch(sheets) -> Patch:
                 problems.append(Problem(filename, line_of("card_set"), None,
                                         f"card_set {cs!r} differs from {card_set!r} of another sheet"))
             card_set = cs
-        _read_nets(doc.get("nets") or {}, filename, nets, problems)
+        constants = _read_constants(doc.get("constants") or {}, filename, line_of("constants"), problems)
+        _read_nets(doc.get("nets") or {}, filename, nets, problems, constants)
         raw_blocks = doc.get("blocks") or []
         if not isinstance(raw_blocks, list):
             problems.append(Problem(filename, line_of("blocks"), None, "'blocks' must be a list"))
             raw_blocks = []
         for raw in raw_blocks:
-            b = _read_block(raw, filename, sheet, problems)
+            b = _read_block(raw, filename, sheet, problems, constants)
             if b is None:
                 continue
             if b.name in blocks:
@@ -263,6 +414,7 @@ def build_patch(sheets) -> Patch:
                                         f"block name used twice (also at {other.where})"))
                 continue
             blocks[b.name] = b
+    _undeclared_nets(blocks, nets)
     if problems:
         raise PatchError(problems)
     return Patch(nets=nets, blocks=blocks, files=[f for f, _ in sheets], card_set=card_set,
@@ -274,7 +426,17 @@ def _suggest(word, choices) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
-def _number(value, what, problems, where) -> float | None:
+def _number(value, what, problems, where, constants=None) -> float | None:
+    """A number, or an exact expression of the sheet's constants (a string), as a double."""
+    if isinstance(value, str):
+        try:
+            value = float(parse_ratio(value, constants))
+        except ValueError as e:
+            problems.append(Problem(*where, f"{what}: {value!r}: {e}"))
+            return None
+        except OverflowError:
+            problems.append(Problem(*where, f"{what}: {value!r} is too large for a double"))
+            return None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         problems.append(Problem(*where, f"{what} must be a number, not {value!r}"))
         return None
@@ -284,7 +446,36 @@ def _number(value, what, problems, where) -> float | None:
     return float(value)
 
 
-def _read_nets(raw, filename, nets, problems):
+def _read_constants(raw, filename, line, problems) -> dict:
+    """A sheet's ``constants:``, in order, each a number or an expression of those before it."""
+    constants: dict[str, Fraction] = {}
+    if not isinstance(raw, dict):
+        problems.append(Problem(filename, line, None, "'constants' must be a mapping of NAME: number"))
+        return constants
+    for name, value in raw.items():
+        where = (filename, getattr(raw, "key_lines", {}).get(name, line), f"constant {name}")
+        if not _CONSTANT_NAME.fullmatch(name) or name == "x":
+            problems.append(Problem(*where, "a constant's name is a letter or _ then letters, digits "
+                                            "or _ (and not x, the times sign)"))
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+            problems.append(Problem(*where, f"must be a number or an expression, not {value!r}"))
+            continue
+        try:
+            # a YAML number is read as the decimal it is written as, like one inside an expression
+            exact = parse_ratio(value if isinstance(value, str) else repr(value), constants)
+            float(exact)
+        except ValueError as e:
+            problems.append(Problem(*where, f"{value!r}: {e}"))
+            continue
+        except OverflowError:
+            problems.append(Problem(*where, f"{value!r} is too large for a double"))
+            continue
+        constants[name] = exact
+    return constants
+
+
+def _read_nets(raw, filename, nets, problems, constants=None):
     if not isinstance(raw, dict):
         problems.append(Problem(filename, getattr(raw, "line", None), None, "'nets' must be a mapping"))
         return
@@ -302,11 +493,27 @@ def _read_nets(raw, filename, nets, problems):
         for k in spec:
             if k not in _NET_KEYS:
                 problems.append(Problem(*where, f"unknown net key {k!r}{_suggest(k, _NET_KEYS)}"))
-        scale = _number(spec.get("scale", 1.0), "scale", problems, where)
-        if scale is None:
+        in_name = spec.get("scale_in_name", True)
+        if not isinstance(in_name, bool):
+            problems.append(Problem(*where, f"scale_in_name is true or false, not {in_name!r}"))
             continue
+        named = named_scale(name)
+        if not in_name and named is None:
+            problems.append(Problem(*where, "scale_in_name: false, but the name gives no scale"))
+            continue
+        if "scale" not in spec:
+            scale = named if in_name and named is not None else 1.0
+        else:
+            scale = _number(spec["scale"], "scale", problems, where, constants)
+            if scale is None:
+                continue
         if scale == 0.0:
             problems.append(Problem(*where, "scale must not be zero (volts per unit)"))
+            continue
+        if in_name and named is not None and not _scales_agree(scale, named):
+            problems.append(Problem(*where, f"the name gives {named:.10g} V per unit but scale: is "
+                                            f"{scale:.10g}; correct one, or say scale_in_name: false "
+                                            "if the name is only a label"))
             continue
         net = Net(name, str(spec.get("quantity", name)), str(spec.get("unit", "V")), scale, filename, line)
         old = nets.get(name)
@@ -318,7 +525,24 @@ def _read_nets(raw, filename, nets, problems):
         nets[name] = net
 
 
-def _read_block(raw, filename, sheet, problems) -> Block | None:
+def _undeclared_nets(blocks, nets):
+    """Declare each net that a block drives and no sheet declares, as ``{}`` would.
+
+    Its quantity is its name, its unit V, its scale its name's (or 1); a
+    card's wiper is "card N wiper", 1 V per V.
+    """
+    for b in blocks.values():
+        for net in b.outs.values():
+            if net in nets or net in BUILTIN_NETS:
+                continue
+            card = b.options.get("card") if b.kind.name == "card" else None
+            if isinstance(card, int) and not isinstance(card, bool):
+                nets[net] = Net(net, f"card {card} wiper", "V", 1.0, b.file, b.line, declared=False)
+            else:
+                nets[net] = Net(net, net, "V", named_scale(net) or 1.0, b.file, b.line, declared=False)
+
+
+def _read_block(raw, filename, sheet, problems, constants=None) -> Block | None:
     line = getattr(raw, "line", None)
     if not isinstance(raw, dict):
         problems.append(Problem(filename, line, None, "a block is a mapping with name and kind"))
@@ -351,7 +575,7 @@ def _read_block(raw, filename, sheet, problems) -> Block | None:
         if value is None:
             problems.append(Problem(*where, f"needs parameter {p.name!r} ({p.doc})"))
             continue
-        v = _number(value, p.name, problems, where)
+        v = _number(value, p.name, problems, (filename, key_line(p.name, line), name), constants)
         if v is None:
             continue
         if not p.lo <= v <= p.hi:
@@ -368,7 +592,8 @@ def _read_block(raw, filename, sheet, problems) -> Block | None:
                 problems.append(Problem(*where, f"input {port.name!r} is not connected ({port.doc})"))
             continue
         if port.kind == "sum":
-            terms = _read_sum(value, kind, b.params, problems, (filename, key_line(port.name, line), name))
+            terms = _read_sum(value, kind, b.params, problems, (filename, key_line(port.name, line), name),
+                              constants)
             if terms is not None:
                 b.sums[port.name] = terms
         elif port.kind == "servo":
@@ -393,10 +618,14 @@ def _read_block(raw, filename, sheet, problems) -> Block | None:
     return b
 
 
-def _read_sum(value, kind, params, problems, where):
-    """``{net: gain | {R: MΩ} | {gain: g}}`` or a list of ``[net, gain]`` → [(net, gain)]."""
+def _read_sum(value, kind, params, problems, where, constants=None):
+    """``{net: gain | {R: MΩ} | {gain: g}}`` or a list of ``[net, gain]`` → [(net, gain)].
+
+    A problem with one term names that term's own line (one resistor a line).
+    """
     if isinstance(value, (str, int, float)) and not isinstance(value, bool):
         value = {str(value): 1.0}
+    lines = {}
     if isinstance(value, list):
         items = []
         for item in value:
@@ -406,6 +635,7 @@ def _read_sum(value, kind, params, problems, where):
                 problems.append(Problem(*where, f"an input term is [net, gain], not {item!r}"))
         value = items
     elif isinstance(value, dict):
+        lines = getattr(value, "key_lines", {})
         value = list(value.items())
     else:
         problems.append(Problem(*where, "inputs are {net: gain} or {net: {R: megohms}}"))
@@ -417,15 +647,17 @@ def _read_sum(value, kind, params, problems, where):
     c = params.get("c", 1.0)
     per_r = rf if kind.name == "summer" else (1.0 / c if kind.name == "integrator" else 1.0)
     terms = []
+    whole = where
     for net, g in value:
         net = str(net)
+        where = (whole[0], lines.get(net, whole[1]), whole[2])
         if isinstance(g, dict):
             extra = set(g) - {"R", "gain"}
             if extra or len(g) != 1:
                 problems.append(Problem(*where, f"input {net}: give one of R (MΩ) or gain"))
                 continue
             if "R" in g:
-                r = _number(g["R"], f"input {net}: R", problems, where)
+                r = _number(g["R"], f"input {net}: R", problems, where, constants)
                 if r is None:
                     continue
                 if r <= 0:
@@ -434,7 +666,7 @@ def _read_sum(value, kind, params, problems, where):
                 terms.append((net, per_r / r))
                 continue
             g = g["gain"]
-        gain = _number(g, f"input {net}: gain", problems, where)
+        gain = _number(g, f"input {net}: gain", problems, where, constants)
         if gain is not None:
             terms.append((net, gain))
     return terms

@@ -23,7 +23,8 @@ nets:
   -200CX:   {quantity: CL alpha/57.3 - CD, unit: "1", scale: -200}
   -400MPPCX: {quantity: M^2 P/P0 (CL alpha/57.3 - CD), unit: "1", scale: -400}
   -Va/250:  {quantity: V alpha, unit: ft/s deg, scale: -0.004}
-  -VaAdz:   {quantity: V alpha (alphadot - q), unit: ft/s deg^2/s, scale: -0.0008}
+  -VaAdz:   {quantity: V alpha (alphadot - q), unit: ft/s deg^2/s, scale: -0.0008, scale_in_name: false,
+             note: "a label, not the report's scaling: the product is -V alpha (alpha' - q)/1250"}
   2Vdot:    {quantity: Vdot, unit: ft/s^2, scale: 2}
 blocks:
   - {name: A_50CL, kind: summer, in: {-20CL: 2.5}, out: 50CL, source: "card 8's input 50 CL"}
