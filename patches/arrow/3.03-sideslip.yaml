@@ -148,8 +148,8 @@ blocks:
       c20: {R: 0.9979112358}  # card 20, CYbetaR on 2 beta M^2P/P0 (printed 1.0) = 1.58 x 2 x DEG x 10,000/QS
       c63: {R: 2.000584193}   # card 63, CYalphabeta on 5 alpha beta M^2P/57.3 P0 (printed 2.0) = 72.6 x 5 x 10,000/QS
       ETL/1000: 0.1           # the fin load, off the side force = 1000/10,000
-      c25: {R: 4.989556179}   # card 25, CYdeltar on -2 dr M^2P/P0 (printed 1.0 into Y/2,000) = 7.90 x 2 x DEG x 10,000/QS
-      c26: {R: 4.989556179}   # card 26, CYdeltar f19 on 2 dr g19 M^2P/P0 (printed 1.0 into Y/2,000) = 7.90 x 2 x DEG x 10,000/QS
+      c25: {R: 4.989556179}   # card 25, CYdeltar on -2 dr M^2P/P0 (printed 1.0, Y/2,000) = 7.90 x 2 x DEG x 10,000/QS
+      c26: {R: 4.989556179}   # card 26, CYdeltar f19 on 2 dr g19 M^2P/P0 (1.0, Y/2,000) = 7.90 x 2 x DEG x 10,000/QS
     out: Y/10000
     source: "cards 20, 63, 25, 26 and the fin load into Y/10,000"
 

@@ -29,8 +29,9 @@ constants:
   IXZ: 11200
   K_ROLL: 1225 x 2116 x 1.4 x 50/(2 x IX)               # S P0 gamma b / 2 Ix (1206.4)
   K_ROLL_DAMP: 1225 x 50 x 50 x 1116 x 0.00238/(4 x IX)  # S b^2 a0 rho0 / 4 Ix (27.04)
-  K1: IXZ/IX
-  K2: IXZ/IZ
+  K1: IXZ/IX                # k1
+  K2: IXZ/IZ                # k2
+  D: 1 - K1 x K2            # p' and r' solved together: 1 - k1 k2
 
 nets:                       # scale: only where the name carries none (card wipers need no line)
   -2drg24MPP: {quantity: dr g24 M^2 P/P0, unit: deg}
@@ -174,12 +175,12 @@ blocks:
     kind: summer
     in:                     # R in MOhm, the table's values set exactly
       c39: {R: 0.4997888309}  # card 39, ClbetaR on -2 beta M^2P/P0 (printed 0.5) = 7.537 x 2/(0.025 x K_ROLL)
-      c40: {R: 0.1999122168}  # card 40, Clalphabeta on -5 alpha beta M^2P/57.3 P0 (printed 0.2) = 1.2059 x 5/(0.025 x K_ROLL)
+      c40: {R: 0.1999122168}  # card 40, Clalphabeta on -5 alpha beta M^2P/57.3 P0 (0.2) = 1.2059 x 5/(0.025 x K_ROLL)
       c41: {R: 4.997888309}   # card 41, CldeltarR on 2 dr M^2P/P0 (printed 5.0) = 75.37 x 2/(0.025 x K_ROLL)
       c42: {R: 4.997888309}   # card 42, Cldeltar f24 on -2 dr g24 M^2P/P0 (printed 5.0) = 75.37 x 2/(0.025 x K_ROLL)
-      c43: {R: 0.4997888309}  # card 43, CldeltaaR on -2 da (1 - f23 g23) M^2P/P0 (printed 0.5) = 7.537 x 2/(0.025 x K_ROLL)
+      c43: {R: 0.4997888309}  # card 43, CldeltaaR on the effective aileron (printed 0.5) = 7.537 x 2/(0.025 x K_ROLL)
       c45: {R: 0.3993781845}  # card 45, M ClpR on -a rho p/4 a0 rho0 (printed 0.4) = 1.080 x 0.25/(0.025 x K_ROLL_DAMP)
-      c46: {R: 0.3993781845}  # card 46, M ClpR f26 on a rho p g26/4 a0 rho0 (printed 0.4) = 1.080 x 0.25/(0.025 x K_ROLL_DAMP)
+      c46: {R: 0.3993781845}  # card 46, M ClpR f26 on a rho p g26/4 a0 rho0 (0.4) = 1.080 x 0.25/(0.025 x K_ROLL_DAMP)
     out: -pa/40
     source: "cards 39-43, 45, 46: the aerodynamic p'/40"
 
@@ -199,9 +200,9 @@ blocks:
   - name: A_PD
     kind: summer
     in:
-      -pa/40: 1.003695917       # p'aero/(1 - k1 k2) = 1/(1 - K1 x K2)
-      -ra/10: 0.03737165647     # k1 r'aero, from sheet 3.6 = K1 x 0.025/0.1/(1 - K1 x K2)
-      -pq/200: 0.004008286491   # k1 (1 + (Ix - Iy)/Iz) pq/57.3 = K1 x (1 + (IX - IY)/IZ) x 0.025/0.005/DEG/(1 - K1 x K2)
+      -pa/40: 1.003695917       # p'aero/(1 - k1 k2) = 1/D
+      -ra/10: 0.03737165647     # k1 r'aero, from sheet 3.6 = K1 x 0.025/0.1/D
+      -pq/200: 0.004008286491   # k1 (1 + (Ix - Iy)/Iz) pq/57.3 = K1 x (1 + (IX - IY)/IZ) x 0.025/0.005/DEG/D
     out: pdot/40
     source: "p' = [p'aero + k1 r'aero + k1 (1 + (Ix-Iy)/Iz) pq/57.3] / (1 - k1 k2)"
   - name: A_MPD

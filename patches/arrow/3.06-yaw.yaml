@@ -24,8 +24,9 @@ constants:
   IXZ: 11200
   K_YAW: 200.25             # S P0 gamma b / 2 Iz, as the sheet prints it
   K_YAW_DAMP: 4.485         # S b^2 a0 rho0 / 4 Iz, as the sheet prints it
-  K1: IXZ/IX
-  K2: IXZ/IZ
+  K1: IXZ/IX                # k1
+  K2: IXZ/IZ                # k2
+  D: 1 - K1 x K2            # p' and r' solved together: 1 - k1 k2
 
 nets:                       # scale: only where the name carries none (card wipers need no line)
   2dr:        {quantity: dr, unit: deg}
@@ -196,9 +197,9 @@ blocks:
   - name: A_RD
     kind: summer
     in:
-      -ra/10: 1.003695917       # r'aero/(1 - k1 k2) = 1/(1 - K1 x K2)
-      -pa/40: 0.09926175952     # k2 p'aero, from sheet 3.5 = K2 x 0.1/0.025/(1 - K1 x K2)
-      pq/200: 0.2413890167      # ((Ix - Iy)/Iz + k1 k2) pq/57.3 = ((IY - IX)/IZ - K1 x K2) x 0.1/0.005/DEG/(1 - K1 x K2)
+      -ra/10: 1.003695917       # r'aero/(1 - k1 k2) = 1/D
+      -pa/40: 0.09926175952     # k2 p'aero, from sheet 3.5 = K2 x 0.1/0.025/D
+      pq/200: 0.2413890167      # ((Ix - Iy)/Iz + k1 k2) pq/57.3 = ((IY - IX)/IZ - K1 x K2) x 0.1/0.005/DEG/D
     out: rdot/10
     source: "r' = [r'aero + k2 p'aero + ((Ix-Iy)/Iz + k1 k2) pq/57.3] / (1 - k1 k2)"
   - name: A_MRD
