@@ -5,21 +5,77 @@ line numbers: no YAML object tags, nothing in a patch is executed.  A patch
 may be one file or a folder of sheet files (``*.yaml``, read in name order)
 that share net names, as the report's circuit sheets share trunk lines.
 
-A sheet::
+A sheet reads like the report's circuit sheet, one block of YAML to an
+element and one input resistor to a line::
 
     sheet: "3.4"                      # optional: the sheet's number or name
     title: Pitch equation             # optional
     card_set: cg29                    # optional: the function-card set
-    nets:                             # the signals, with their scaling
-      q:   {quantity: pitch rate, unit: deg/s, scale: 2}     # 2 V per deg/s
-      -q:  {quantity: pitch rate, unit: deg/s, scale: -2}
+    constants:                        # optional: the sheet's named numbers
+      K_CM: 505/57.3
+    nets:                             # the trunk lines: quantity, unit, scale (V per unit)
+      2q:  {quantity: q, unit: deg/s}                        # 2 V per deg/s, from the name
+      c87: {quantity: a rho/a0 rho0 q, unit: deg/s, scale: 2}  # the name gives none
     blocks:
-      - name: I4                      # unique over the whole patch
-        kind: integrator              # a kind of arrow_analog.elements.KINDS
-        in: {qdot: 0.1, -q: {R: 10}}  # net: gain, or net: {R: megohms}
-        out: -q
-        ic: 0
-        source: "eq. pitch (sheet 1)" # provenance: card, equation or "reconstructed: why"
+      - name: A_CM                    # unique over the whole patch
+        kind: summer                  # a kind of arrow_analog.elements.KINDS
+        in:                           # net: gain, or net: {R: megohms}
+          c13: {R: 4.0}               # card 13, CM0
+          c16: {R: 4.4/K_CM}          # card 16, CMdeltaE: an exact ratio
+        out: 505CM
+        source: "cards 13-17, 60"     # provenance: card, equation or "reconstructed: why"
+
+**A net's scale from its name.**  A name of the report's form
+``[sign][coefficient]<quantity>[/divisor]`` gives the net's scale in volts per
+unit of its quantity:
+
+- the sign is ``-`` or ``+``, the coefficient a decimal (``2``, ``0.2``,
+  ``.5``), the divisor a decimal after the last ``/``;
+- the quantity between them starts with none of a digit, ``.``, a sign or
+  ``/``, and has a letter in it;
+- the scale is ``±coefficient/divisor`` (each 1 when absent), an exact ratio
+  rounded once, so it is the double of the decimal the report would print
+  (``rp/400`` is 0.0025 exactly);
+- a name with no sign, no coefficient and no divisor (``c84``, ``mach_shaft``,
+  ``x``) claims no scale: its ``scale:`` says it, 1 if not given.  Built-in
+  nets are not read.
+
+>>> named_scale("-V/50"), named_scale("505CM"), named_scale("-4de2/50"), named_scale("c84")
+(-0.02, 505.0, -0.08, None)
+
+Such a net needs no ``scale:``.  One that is given must agree with the name
+(to 1 part in 10^9: a ten-figure literal of a ratio such as 5/57.3 does) and
+is then used as written; otherwise it is a problem.  A name that is only a
+label says ``scale_in_name: false``.
+
+>>> loads('''nets: {2q: {quantity: q, unit: deg/s, scale: 3}}
+... blocks: [{name: A1, kind: summer, in: {+ref: 0.02}, out: 2q}]''')
+Traceback (most recent call last):
+...
+arrow_analog.netlist.PatchError: <string>:1: net 2q: the name gives 2 V per unit but scale: is 3; correct one, or say scale_in_name: false if the name is only a label
+
+**Undeclared nets.**  A net that a block drives need not be declared: it is
+taken as declared ``{}`` (quantity its name, unit V, scale its name's or 1),
+and the wiper of a numbered card as "card N wiper", 1 V per V.
+
+**Numbers as a sheet writes them.**  Wherever a number is read (a gain, an
+``R:``, a parameter, a scale), a string is an exact expression: decimals
+(thousands commas as the report prints them, ``1/1,116``), the sheet's own
+``constants`` (each a number or an expression of those above it), ``+ - * x ×
+/`` and parentheses.  :func:`parse_ratio` reads it by hand, nothing is
+evaluated by Python, and a name that is not a constant of the sheet is a
+problem.  The arithmetic is exact and rounded once: ``0.1 x 3`` is 0.3.
+
+>>> p = loads('''
+... constants: {K_CM: 505/57.3}
+... blocks: [{name: A1, kind: summer, in: {+ref: {R: 4.4/K_CM}, a: 0.1 x 3}, out: s}]
+... ''')
+>>> p.blocks["A1"].sums["in"]
+[('+ref', 2.003014437569411), ('a', 0.3)]
+>>> loads("blocks: [{name: A1, kind: summer, in: {+ref: {R: 4.4/K_CN}}, out: x}]")
+Traceback (most recent call last):
+...
+arrow_analog.netlist.PatchError: <string>:1: A1: input +ref: R: '4.4/K_CN': 'K_CN' is not a constant of this sheet
 
 Every problem found is collected (not just the first) and raised together
 as a :class:`PatchError` whose lines read ``file:line: element: message``.
