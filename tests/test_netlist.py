@@ -138,3 +138,236 @@ blocks:
 def test_missing_file_is_a_clear_error(tmp_path):
     with pytest.raises(PatchError, match="no such patch file"):
         load_patch(tmp_path / "nope.yaml")
+
+
+# ======================================================================================
+# The patch format as a circuit sheet: a net's scale from its report-style name, card
+# wipers without declarations, exact expressions and sheet constants, and the Arrow
+# sheets (rewritten in block style) held bit for bit to the program they compiled to.
+# ======================================================================================
+import json
+from fractions import Fraction
+from pathlib import Path
+
+import yaml
+
+from arrow_analog.netlist import named_scale, parse_ratio
+
+ARROW = Path(__file__).resolve().parent.parent / "patches" / "arrow"
+
+
+@pytest.mark.parametrize("name, scale", [
+    ("2q", 2.0), ("-V/50", -0.02), ("h/800", 0.00125), ("-20CL", -20.0), ("505CM", 505.0),
+    ("rp/400", 0.0025), ("-p2/1600", -0.000625), ("-4de2/50", -0.08), ("p/4", 0.25),
+    ("1010MPPCM", 1010.0), ("-0.2qdot", -0.2), ("3.2M3", 3.2), ("-3.2M3", -3.2), ("-r", -1.0),
+    ("2(a-a0)g1", 2.0), ("-2(a-a0)", -2.0), ("Y/10000", 0.0001), ("-E/4000", -0.00025),
+    ("5abMPP/57.3", 5 / 57.3), (".5x", 0.5), ("+2x", 2.0),
+    # no sign, coefficient or divisor, or no letter in the quantity: no claim
+    ("c84", None), ("mach_shaft", None), ("x", None), ("kx", None), ("c30amp", None),
+    ("P/P0", None), ("a/b", None), ("2", None), ("-", None), ("-2/4", None), ("/4", None), ("", None),
+])
+def test_a_report_style_name_gives_the_scale(name, scale):
+    assert named_scale(name) == scale
+
+
+def test_a_declared_scale_that_disagrees_with_the_name_is_a_problem():
+    got = problems("""
+nets:
+  2q:   {quantity: q, unit: deg/s, scale: 3}
+  -V/50: {quantity: V, unit: ft/s, scale: 0.02}
+blocks:
+  - {name: A1, kind: summer, in: {+ref: 0.01}, out: 2q}
+  - {name: A2, kind: summer, in: {2q: 1}, out: -V/50}
+""")
+    assert got == [
+        "p.yaml:3: net 2q: the name gives 2 V per unit but scale: is 3; correct one, "
+        "or say scale_in_name: false if the name is only a label",
+        "p.yaml:4: net -V/50: the name gives -0.02 V per unit but scale: is 0.02; correct one, "
+        "or say scale_in_name: false if the name is only a label",
+    ]
+
+
+def test_the_scale_comes_from_the_name_unless_written():
+    p = loads("""
+nets:
+  2q:  {quantity: q, unit: deg/s}
+  5abMPP/57.3: {quantity: alpha beta, unit: deg^2, scale: 0.0872600349}
+  lbl/2: {quantity: a label, unit: V, scale: 7, scale_in_name: false}
+  c87: {quantity: q, unit: deg/s, scale: 2}
+  x:   {quantity: x, unit: V}
+blocks: []
+""")
+    s = {n: p.nets[n].scale for n in ("2q", "5abMPP/57.3", "lbl/2", "c87", "x")}
+    # a ten-figure literal that rounds the name's ratio agrees, and is used as written
+    assert s == {"2q": 2.0, "5abMPP/57.3": 0.0872600349, "lbl/2": 7.0, "c87": 2.0, "x": 1.0}
+    assert problems("nets: {c87: {scale: 2, scale_in_name: false}}\nblocks: []") == [
+        "p.yaml:1: net c87: scale_in_name: false, but the name gives no scale"]
+    assert problems("nets: {2q: {scale_in_name: 'no'}}\nblocks: []") == [
+        "p.yaml:1: net 2q: scale_in_name is true or false, not 'no'"]
+
+
+def test_undeclared_nets_card_wipers_by_their_card():
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: S, kind: servo, in: {+ref: 0.46}, out: 40M}
+  - {name: C2, kind: card, card: 2, servo: S, exc: +ref, out: c2}
+  - {name: CT, kind: card, servo: S, exc: +ref, out: f, taps: [0, 100], values: [0, 1]}
+  - {name: A1, kind: summer, in: {c2: 1}, out: s}
+""")
+    got = {n: (m.net(n).quantity, m.net(n).unit, m.net(n).scale, m.net(n).declared) for n in ("40M", "c2", "f", "s")}
+    assert got == {"40M": ("40M", "V", 40.0, False), "c2": ("card 2 wiper", "V", 1.0, False),
+                   "f": ("f", "V", 1.0, False), "s": ("s", "V", 1.0, False)}
+    assert m.net("c2").line == 4
+    # an undeclared net that nothing drives is still unknown, not quietly declared
+    assert problems("blocks: [{name: A1, kind: summer, in: {c9: 1}, out: s}]") == [
+        "p.yaml:1: A1: input in reads unknown net 'c9'"]
+
+
+def test_exact_expressions_and_constants_wherever_a_number_is_read():
+    p = loads("""
+constants:
+  K_CM: 505/57.3
+  HALF: K_CM x 57.3/1010           # exactly 1/2, from the one above
+nets:
+  h: {quantity: h, unit: ft, scale: 1/800}
+blocks:
+  - name: A1
+    kind: summer
+    rf: "2 * 0.5"
+    in:
+      a: {R: 4.4/K_CM}
+      b: 2 x 2.2 x 57.3/505
+      c: 1/1,116
+      d: -(1 + 2) × HALF
+      e: 0.1 x 3
+      f: 1.5e-3
+    out: s
+  - {name: I1, kind: integrator, in: {s: 1}, out: h, ic: "-17.91"}
+""")
+    terms = dict(p.blocks["A1"].sums["in"])
+    assert terms["a"] == 1.0 / float(Fraction(44, 10) * Fraction(573, 10) / 505)
+    assert terms["b"] == float(Fraction(2 * 22 * 573, 100 * 505))
+    assert terms["c"] == 1 / 1116 and terms["d"] == -1.5 and terms["f"] == 0.0015
+    assert terms["e"] == 0.3 != 0.1 * 3                     # exact, rounded once
+    assert p.blocks["A1"].params["rf"] == 1.0 and p.blocks["I1"].params["ic"] == -17.91
+    assert p.nets["h"].scale == 0.00125
+
+
+@pytest.mark.parametrize("text, why", [
+    ("__import__('os')", "unexpected \"'\" at column 12"),
+    ("os.system", "unexpected '.' at column 3"),
+    ("K_CN", "'K_CN' is not a constant of this sheet (did you mean 'K_CM'?)"),
+    ("open", "'open' is not a constant of this sheet"),
+    ("1/0", "division by zero at column 2"),
+    ("2 x", "ends where a number was expected"),
+    ("(1 + 2", "'(' at column 1 is not closed"),
+    ("1 2", "unexpected number 2 at column 3"),
+    ("2 ** 3", "unexpected '*' at column 4"),
+    ("1,1160", "unexpected number 0 at column 6"),
+    ("  ", "empty"),
+    ("(" * 40 + "1" + ")" * 40, "parentheses nested more than 32 deep"),
+])
+def test_a_bad_expression_is_a_problem_never_evaluated(text, why):
+    got = problems(f"""
+constants: {{K_CM: 505/57.3}}
+blocks:
+  - name: A1
+    kind: summer
+    in:
+      +ref: {{R: "{text}"}}
+    out: s
+""")
+    assert got == [f"p.yaml:7: A1: input +ref: R: {text!r}: {why}"]
+    with pytest.raises(ValueError):
+        parse_ratio(text, {"K_CM": Fraction(5050, 573)})
+
+
+def test_too_large_a_number_and_bad_constants_are_problems():
+    assert problems("blocks: [{name: P1, kind: pot, in: +ref, k: '1e300 x 1e300', out: x}]") == [
+        "p.yaml:1: P1: k: '1e300 x 1e300' is too large for a double"]
+    got = problems("""
+constants:
+  x: 2
+  2K: 3
+  A: B x 2
+  B: 1
+  C: [1, 2]
+blocks: []
+""")
+    assert got == [
+        "p.yaml:3: constant x: a constant's name is a letter or _ then letters, digits or _ (and not x, the times sign)",
+        "p.yaml:4: constant 2K: a constant's name is a letter or _ then letters, digits or _ (and not x, the times sign)",
+        "p.yaml:5: constant A: 'B x 2': 'B' is not a constant of this sheet",
+        "p.yaml:7: constant C: must be a number or an expression, not [1, 2]",
+    ]
+    # a sheet's constants are its own
+    two = [("a.yaml", "constants: {K: 2}\nblocks: [{name: A1, kind: summer, in: {+ref: K}, out: s}]\n"),
+           ("b.yaml", "blocks: [{name: A2, kind: summer, in: {s: K}, out: t}]\n")]
+    with pytest.raises(PatchError) as e:
+        arrow_analog.netlist.build_patch(two)
+    assert [str(p) for p in e.value.problems] == ["b.yaml:1: A2: input s: gain: 'K': 'K' is not a constant of this sheet"]
+
+
+def test_a_bad_input_names_its_own_line_in_block_style():
+    got = problems("""
+blocks:
+  - name: A1
+    kind: summer
+    in:
+      a: 1
+      b: {R: -2}
+      c: {R: 1, gain: 2}
+    out: s
+""")
+    assert got == ["p.yaml:7: A1: input b: R = -2 MΩ must be positive",
+                   "p.yaml:8: A1: input c: give one of R (MΩ) or gain"]
+
+
+def test_the_arrow_program_is_bit_for_bit_what_the_original_sheets_compiled_to():
+    from data.make_arrow_program import OUT, fingerprint
+    want = json.loads(OUT.read_text())
+    got = fingerprint(ARROW)
+    assert got["net_names"] == want["net_names"] and got["block_names"] == want["block_names"]
+    assert got["order_names"] == want["order_names"]
+    assert got["nets"] == want["nets"]                      # quantity, unit and the exact scale
+    assert got["arrays"] == want["arrays"], [f for f in want["arrays"] if got["arrays"][f] != want["arrays"][f]]
+
+
+def test_the_arrow_sheets_write_only_what_their_names_do_not_say():
+    counted = agreed = 0
+    for f in sorted(ARROW.glob("*.yaml")):
+        doc = yaml.safe_load(f.read_text())
+        for name, spec in (doc.get("nets") or {}).items():
+            quantity = spec.get("quantity", "")
+            assert not (quantity.startswith("card ") and quantity.endswith(" wiper")), (f.name, name)
+            named = named_scale(name)
+            if named is None or spec.get("scale_in_name") is False:
+                continue
+            counted += 1
+            # a scale: beside a name that gives one only where the name's ratio is rounded
+            if "scale" in spec:
+                assert spec["scale"] != named and abs(spec["scale"] - named) <= 1e-9 * abs(named), (f.name, name)
+            else:
+                agreed += 1
+    assert (counted, agreed) == (121, 119)
+
+
+_COMMENTED = re.compile(r"^\s*[^\s#][^#]*?(?::\s*|\{R:\s*|scale:\s*)(?P<num>-?\d*\.?\d+)\}*\s+#(?P<comment>.*)$")
+
+
+def test_each_arrow_literal_is_the_exact_value_its_comment_gives_rounded_to_its_figures():
+    checked = 0
+    for f in sorted(ARROW.glob("*.yaml")):
+        text = f.read_text()
+        constants = {}
+        for k, v in (yaml.safe_load(text).get("constants") or {}).items():
+            constants[k] = parse_ratio(v if isinstance(v, str) else repr(v), constants)
+        for i, line in enumerate(text.splitlines(), 1):
+            m = _COMMENTED.match(line)
+            if not m or "= " not in m["comment"]:
+                continue
+            exact = float(parse_ratio(m["comment"].rsplit("= ", 1)[1], constants))
+            figures = len(m["num"].lstrip("-").replace(".", "").lstrip("0")) or 1
+            assert float(f"{exact:.{figures}g}") == float(m["num"]), f"{f.name}:{i}: {line.strip()}"
+            checked += 1
+    assert checked > 80
