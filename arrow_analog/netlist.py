@@ -52,7 +52,7 @@ label says ``scale_in_name: false``.
 ... blocks: [{name: A1, kind: summer, in: {+ref: 0.02}, out: 2q}]''')
 Traceback (most recent call last):
 ...
-arrow_analog.netlist.PatchError: <string>:1: net 2q: the name gives 2 V per unit but scale: is 3; correct one, or say scale_in_name: false if the name is only a label
+arrow_analog.netlist.PatchError: <string>:1: net 2q: the name gives 2 V per unit but scale: is 3; ...
 
 **Undeclared nets.**  A net that a block drives need not be declared: it is
 taken as declared ``{}`` (quantity its name, unit V, scale its name's or 1),
@@ -372,9 +372,7 @@ def _factor(tokens, i, constants, depth):
         return sign * v, i + 1
     if kind == "name":
         if v not in constants:
-            known = f" (did you mean {difflib.get_close_matches(v, list(constants), n=1)[0]!r}?)" \
-                if difflib.get_close_matches(v, list(constants), n=1) else ""
-            raise ValueError(f"{v!r} is not a constant of this sheet{known}")
+            raise ValueError(f"{v!r} is not a constant of this sheet{_suggest(v, constants)}")
         return sign * constants[v], i + 1
     if v == "(":
         if depth >= _MAX_DEPTH:

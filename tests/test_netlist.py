@@ -294,9 +294,10 @@ constants:
   C: [1, 2]
 blocks: []
 """)
+    rule = "a constant's name is a letter or _ then letters, digits or _ (and not x, the times sign)"
     assert got == [
-        "p.yaml:3: constant x: a constant's name is a letter or _ then letters, digits or _ (and not x, the times sign)",
-        "p.yaml:4: constant 2K: a constant's name is a letter or _ then letters, digits or _ (and not x, the times sign)",
+        f"p.yaml:3: constant x: {rule}",
+        f"p.yaml:4: constant 2K: {rule}",
         "p.yaml:5: constant A: 'B x 2': 'B' is not a constant of this sheet",
         "p.yaml:7: constant C: must be a number or an expression, not [1, 2]",
     ]
@@ -305,7 +306,8 @@ blocks: []
            ("b.yaml", "blocks: [{name: A2, kind: summer, in: {s: K}, out: t}]\n")]
     with pytest.raises(PatchError) as e:
         arrow_analog.netlist.build_patch(two)
-    assert [str(p) for p in e.value.problems] == ["b.yaml:1: A2: input s: gain: 'K': 'K' is not a constant of this sheet"]
+    assert [str(p) for p in e.value.problems] == [
+        "b.yaml:1: A2: input s: gain: 'K': 'K' is not a constant of this sheet"]
 
 
 def test_a_bad_input_names_its_own_line_in_block_style():
