@@ -52,7 +52,7 @@ label says ``scale_in_name: false``.
 ... blocks: [{name: A1, kind: summer, in: {+ref: 0.02}, out: 2q}]''')
 Traceback (most recent call last):
 ...
-arrow_analog.netlist.PatchError: <string>:1: net 2q: the name gives 2 V per unit but scale: is 3; ...
+arrow_analog.errors.PatchError: <string>:1: net 2q: the name gives 2 V per unit but scale: is 3; ...
 
 **Undeclared nets.**  A net that a block drives need not be declared: it is
 taken as declared ``{}`` (quantity its name, unit V, scale its name's or 1),
@@ -75,7 +75,7 @@ problem.  The arithmetic is exact and rounded once: ``0.1 x 3`` is 0.3.
 >>> loads("blocks: [{name: A1, kind: summer, in: {+ref: {R: 4.4/K_CN}}, out: x}]")
 Traceback (most recent call last):
 ...
-arrow_analog.netlist.PatchError: <string>:1: A1: input +ref: R: '4.4/K_CN': 'K_CN' is not a constant of this sheet
+arrow_analog.errors.PatchError: <string>:1: A1: input +ref: R: '4.4/K_CN': 'K_CN' is not a constant of this sheet
 
 Every problem found is collected (not just the first) and raised together
 as a :class:`PatchError` whose lines read ``file:line: element: message``.

@@ -1,8 +1,13 @@
 """Fingerprint of the Arrow patch as compiled: every array of its program, and its nets.
 
-Run once, on the sheets as they stood before they were rewritten in block
-style (``python tests/data/make_arrow_program.py``); ``tests/test_netlist.py``
-then compiles ``patches/arrow`` and compares.  The rewrite may change how a
+Made from the sheets as they stood before they were rewritten in block
+style (commit d54353a), compiled by the compiler of the commit it names:
+``python tests/data/make_arrow_program.py [SHEETS_FOLDER [SHEETS_COMMIT]]``
+(the folder holding that commit's ``patches/arrow`` sheets; by default the
+current ones).  ``tests/test_netlist.py`` then compiles ``patches/arrow`` and
+compares.  When the compiler's layout changes on purpose, the fingerprint is
+made again from the old sheets (``git show d54353a:patches/arrow/...``),
+never from the rewritten ones.  The rewrite may change how a
 sheet reads (block style, expressions, implicit card wipers) but not one bit
 of what the kernel runs: each array's SHA-256 is taken over its dtype, shape
 and raw bytes, and every net's name, quantity, unit and scale (as the exact
@@ -46,5 +51,8 @@ def fingerprint(path=ROOT / "patches" / "arrow") -> dict:
 
 if __name__ == "__main__":
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    OUT.write_text(json.dumps({"commit": commit, **fingerprint()}, indent=1) + "\n")
-    print(f"Arrow program fingerprinted at {commit}", file=sys.stderr)
+    sheets = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "patches" / "arrow"
+    sheets_commit = sys.argv[2] if len(sys.argv) > 2 else commit
+    OUT.write_text(json.dumps({"commit": commit, "sheets_commit": sheets_commit, **fingerprint(sheets)}, indent=1)
+                   + "\n")
+    print(f"Arrow program of the sheets at {sheets_commit} fingerprinted by the compiler at {commit}", file=sys.stderr)
