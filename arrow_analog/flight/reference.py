@@ -8,21 +8,30 @@ its taps, clamped at the ends, the damping cards giving M × derivative as
 tabulated (so the reference and the machine share the cards' approximation,
 not only their data).
 
-So far the longitudinal equations (lift, drag, pitch, altitude; sheets 3.1,
-3.2, 3.4, 3.7, 3.8): state ``V`` (ft/s), ``alpha`` (deg), ``q`` (deg/s),
-``theta`` (deg), ``h`` (ft); controls elevator ``de`` (deg, positive
-trailing edge down) and power lever ``pla`` (0..1 a fraction of military
-thrust, 1..2 military to full afterburner).
+State (:data:`STATE`): ``V`` (ft/s), ``alpha``, ``beta`` (deg), ``p``, ``q``,
+``r`` (deg/s), ``phi``, ``theta``, ``psi`` (deg), ``h`` (ft); the longitudinal
+equations (sheets 3.1, 3.2, 3.4, 3.7, 3.8) and the lateral ones (sheets 3.3,
+3.5, 3.6, 3.18).  Controls (:class:`Controls`): elevator ``de``, aileron
+``da``, rudder ``dr`` (deg, positive trailing edge down) and power lever
+``pla`` (0..1 a fraction of military thrust, 1..2 military to full
+afterburner).
 
 Equations (sheet 1, repaired; each repair named):
 
 * ``V' = V α (α' - q)/57.3² - g sin θ + (T cos i + F_x)/m`` — the OCR's
   "g θ/57.3" is read as g sin θ (the component of weight along the flight
   path); i, the thrust inclination, is not given and is taken as 0.
-* ``α' = q + (57.3/V) (g cos θ cos φ - V' α/57.3 + F_z/m)`` — the OCR's
-  "α̈" is α'.  V' and α' depend on each other; both are solved together.
-* ``q' = 57.3 ΣM / I_y`` (the thrust-offset term 57.3 e T / I_y: e not given, 0).
-* ``θ' = q``; ``h' = V (sin θ - (α/57.3) cos θ)`` (sheet 3.7, β = φ = 0).
+* ``α' = q - p β/57.3 + (57.3/V) (g cos θ cos φ - V' α/57.3 + F_z/m)`` — the
+  OCR's "α̈" is α'.  V' and α' depend on each other; both are solved together.
+* ``β' = α p/57.3 - r + (57.3/V) (g cos θ sin φ - V' β/57.3 + Y/m)``.
+* ``q' = 57.3 ΣM / I_y + ((I_z - I_x) r p - I_xz p²)/(57.3 I_y)`` (the
+  thrust-offset term 57.3 e T / I_y: e not given, 0).
+* ``p' = (I_xz/I_x)(r' + p q/57.3) + 57.3 ΣL/I_x`` and
+  ``r' = (I_xz/I_z) p' + ((I_x - I_y)/I_z) p q/57.3 + 57.3 ΣN/I_z`` (ΣL, ΣN the
+  rolling and yawing moments): each holds the other; both are solved together.
+* Euler angles (sheet 3.18): ``φ' = p + (q sin φ + r cos φ) tan θ``,
+  ``θ' = q cos φ - r sin φ``, ``ψ' = (q sin φ + r cos φ)/cos θ``;
+  altitude (sheet 3.7): ``h' = V (sin θ - (α/57.3) cos θ cos φ - (β/57.3) cos θ sin φ)``.
 * Lift and drag resolve into body axes with small α, as the 57.3 factors of
   the report do: ``F_z = -L - D α/57.3``, ``F_x = L α/57.3 - D``.
 
@@ -41,20 +50,24 @@ Coefficients (sheet 1 and the card table; card numbers in brackets):
 * static moment and forces on ``Q = ½ γ P0 (P/P0)[93] M²`` with
   ``M = V (1/a)[84]``;
 * thrust, per engine, ``[76] + [77] M + [78] M²`` (military) and
-  ``[79] + [80] M + [81] M² + [82] M³`` (afterburner), two engines.
+  ``[79] + [80] M + [81] M² + [82] M³`` (afterburner), two engines;
+* the lateral coefficients CY, Cn, Cl from cards 20-46, 63 and 70-75 in sheet
+  1's forms (:meth:`Reference.lateral`), with roll and yaw damping as the cards
+  deliver them: ``27.04 (aρ/a0ρ0) ([45] - [46]·g26[75]) p`` and
+  ``4.485 (aρ/a0ρ0) ([36] r + [37] p)``.
 """
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..cards import load_cards
 from . import aircraft as ac
 
 STATE = ("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "h")
-UNITS = {"V": "ft/s", "alpha": "deg", "beta": "deg", "p": "deg/s", "q": "deg/s", "r": "deg/s",
-         "phi": "deg", "theta": "deg", "psi": "deg", "h": "ft"}
 LONGITUDINAL = ("V", "alpha", "q", "theta", "h")
 LATERAL = ("beta", "p", "r", "phi", "psi")
 # the sheets' constants as printed (the machine's pot settings), not recomputed
@@ -78,31 +91,44 @@ class Controls:
 
 
 class Reference:
-    """The longitudinal equations of motion, in engineering units, on a card set."""
+    """The equations of motion, all ten states, in engineering units, on a card set."""
 
     def __init__(self, cards=None):
         if cards is None:
-            from ..cards import load_cards
             cards = load_cards("cg29")
         self.cards = cards
         self._tab = {}
         for n, c in cards.items():
             if not c.blank:
                 # what the card delivers, per unit of its scale: M x value on the damping cards
-                self._tab[n] = (np.asarray(c.taps, float), np.asarray(c.fractions, float) / c.scale)
+                self._tab[n] = (np.asarray(c.taps, float).tolist(),
+                                (np.asarray(c.fractions, float) / c.scale).tolist())
 
     def f(self, n: int, x: float) -> float:
-        """Card n's function at x (Mach or feet), piecewise linear and clamped, as on the machine."""
+        """Card n's function at x (Mach or feet), piecewise linear and clamped, as on the machine.
+
+        The arithmetic is ``np.interp``'s, step for step (so the result is the
+        same to the bit), written for one point in plain Python: the equations
+        read some seventy cards per evaluation, and numpy's call costs more than
+        the interpolation.
+        """
         taps, vals = self._tab[n]
-        return float(np.interp(x, taps, vals))
+        x = float(x)
+        if x != x:
+            return x
+        if x < taps[0]:
+            return vals[0]
+        if x >= taps[-1]:
+            return vals[-1]
+        j = bisect.bisect_right(taps, x) - 1
+        if taps[j] == x:
+            return vals[j]
+        return (vals[j + 1] - vals[j]) / (taps[j + 1] - taps[j]) * (x - taps[j]) + vals[j]
 
     # ------------------------------------------------------------------ pieces
     def atmosphere(self, h):
         """(1/a s/ft, P/P0, aρ/a0ρ0) from cards 84, 93, 86."""
         return self.f(84, h), self.f(93, h), self.f(86, h)
-
-    def mach(self, V, h):
-        return V * self.f(84, h)
 
     def lift(self, M, h, alpha, de):
         """(CL, CL from α alone, CLαE per rad, α0E deg)."""
@@ -159,11 +185,13 @@ class Reference:
         Cl = cl_b * b + cl_dr * dr + cl_da * da
         return CY, Cn, Cl, elastic * b
 
-    def signals(self, x, u: Controls) -> dict:
-        """Every quantity of the equations at state x, by name: what each net of the patch should carry.
+    def _terms(self, x, u: Controls) -> dict:
+        """The equations at state x: the ten rates and the terms they are made of.
 
-        The patch's nets name these quantities (``quantity: CL``), so that the
-        static check can read each amplifier against them.
+        The one computation behind both :meth:`derivatives` (which takes the
+        rates) and :meth:`signals` (which names every term as a net's
+        quantity), so that what the solver integrates and what the static
+        check reads cannot drift apart.
         """
         V, alpha, beta, p, q, r, phi, theta, psi, h = x
         inv_a, p_ratio, arho = self.atmosphere(h)
@@ -209,18 +237,37 @@ class Reference:
         thetadot = q * cph - r * sph
         psidot = qr / cth
         hdot = V * (sth - alpha / ac.DEG * cth * cph - beta / ac.DEG * cth * sph)
+        return dict(V=V, alpha=alpha, beta=beta, p=p, q=q, r=r, phi=phi, theta=theta, psi=psi, h=h,
+                    inv_a=inv_a, p_ratio=p_ratio, arho=arho, M=M, mpp=mpp, Qs=Qs,
+                    CL=CL, cl_alpha=cl_alpha, cla=cla, a0=a0, CD=CD, CY=CY, Cn=Cn, Cl=Cl, etl=etl,
+                    L=L, D=D, Y=Y, T=T, fz=fz, fx=fx, sth=sth, cth=cth, sph=sph, cph=cph, By=By, cm=cm,
+                    Vdot=Vdot, adot=adot, bdot=bdot, pdot=pdot, qdot=qdot, rdot=rdot,
+                    phidot=phidot, thetadot=thetadot, psidot=psidot, hdot=hdot)
+
+    def signals(self, x, u: Controls) -> dict:
+        """Every quantity of the equations at state x, by name: what each net of the patch should carry.
+
+        The patch's nets name these quantities (``quantity: CL``), so that the
+        static check can read each amplifier against them.
+        """
+        t = self._terms(x, u)
+        V, alpha, beta, p, q, h = t["V"], t["alpha"], t["beta"], t["p"], t["q"], t["h"]
+        M, mpp, Qs, CL, CD, cm, Y = t["M"], t["mpp"], t["Qs"], t["CL"], t["CD"], t["cm"], t["Y"]
+        a0, fz, fx, Vdot, adot, By = t["a0"], t["fz"], t["fx"], t["Vdot"], t["adot"], t["By"]
+        sth, cth, sph, cph = t["sth"], t["cth"], t["sph"], t["cph"]
         return {
-            "V": V, "alpha": alpha, "beta": beta, "p": p, "q": q, "r": r, "phi": phi, "theta": theta,
-            "psi": psi, "h": h, "de": u.de, "da": u.da, "dr": u.dr, "pla": u.pla,
-            "M": M, "M^2": M * M, "M^3": M ** 3, "P/P0": p_ratio, "M^2 P/P0": mpp, "a rho/a0 rho0": arho,
-            "1/a": inv_a, "alpha0E": a0, "alpha - alpha0E": alpha - a0, "CLalphaE": cla,
-            "CL": CL, "CL(alpha)": cl_alpha, "CL^2": CL * CL, "CL de": CL * u.de, "de^2": u.de ** 2,
-            "CD": CD, "CM": cm, "CY": CY, "Cn": Cn, "Cl": Cl, "T": T, "L": L, "D": D, "Y": Y,
-            "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS, "Y/m": Y / ac.MASS,
-            "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q, "57.3 Bz/V": ac.DEG / V * (ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS),
-            "57.3 By/V": ac.DEG / V * By, "p beta": p * beta, "alpha p": alpha * p, "qdot": qdot,
-            "betadot": bdot, "pdot": pdot, "rdot": rdot, "phidot": phidot, "thetadot": thetadot,
-            "psidot": psidot, "hdot": hdot, "By": By,
+            "V": V, "alpha": alpha, "beta": beta, "p": p, "q": q, "r": t["r"], "phi": t["phi"],
+            "theta": t["theta"], "psi": t["psi"], "h": h, "de": u.de, "da": u.da, "dr": u.dr, "pla": u.pla,
+            "M": M, "M^2": M * M, "M^3": M ** 3, "P/P0": t["p_ratio"], "M^2 P/P0": mpp,
+            "a rho/a0 rho0": t["arho"], "1/a": t["inv_a"], "alpha0E": a0, "alpha - alpha0E": alpha - a0,
+            "CLalphaE": t["cla"], "CL": CL, "CL(alpha)": t["cl_alpha"], "CL^2": CL * CL, "CL de": CL * u.de,
+            "de^2": u.de ** 2, "CD": CD, "CM": cm, "CY": t["CY"], "Cn": t["Cn"], "Cl": t["Cl"], "T": t["T"],
+            "L": t["L"], "D": t["D"], "Y": Y, "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS, "Y/m": Y / ac.MASS,
+            "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q,
+            "57.3 Bz/V": ac.DEG / V * (ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS),
+            "57.3 By/V": ac.DEG / V * By, "p beta": p * beta, "alpha p": alpha * p, "qdot": t["qdot"],
+            "betadot": t["bdot"], "pdot": t["pdot"], "rdot": t["rdot"], "phidot": t["phidot"],
+            "thetadot": t["thetadot"], "psidot": t["psidot"], "hdot": t["hdot"], "By": By,
             "sin theta": sth, "cos theta": cth, "sin phi": sph, "cos phi": cph,
             "cos theta cos phi": cth * cph, "cos theta sin phi": cth * sph,
             "nz": -fz / (ac.MASS * ac.G), "ny": Y / (ac.MASS * ac.G),
@@ -228,14 +275,14 @@ class Reference:
             "Bz": ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS,
             "V alpha": V * alpha, "V alpha (alphadot - q)": V * alpha * (adot - q),
             "g1": self.f(66, h), "g2": self.f(92, h), "g3": self.f(67, h), "g9": self.f(68, h),
-            "g10": self.f(69, h), "q_dyn": Qs / ac.S, "elastic tail load": Qs * etl,
+            "g10": self.f(69, h), "q_dyn": Qs / ac.S, "elastic tail load": Qs * t["etl"],
         }
 
     def derivatives(self, x, u: Controls) -> np.ndarray:
         """d/dt of the state (V, α, β, p, q, r, φ, θ, ψ, h) at x under controls u."""
-        s = self.signals(x, u)
-        return np.array([s["Vdot"], s["alphadot"], s["betadot"], s["pdot"], s["qdot"], s["rdot"],
-                         s["phidot"], s["thetadot"], s["psidot"], s["hdot"]])
+        t = self._terms(x, u)
+        return np.array([t["Vdot"], t["adot"], t["bdot"], t["pdot"], t["qdot"], t["rdot"],
+                         t["phidot"], t["thetadot"], t["psidot"], t["hdot"]])
 
     def outputs(self, x, u: Controls) -> dict:
         """Derived quantities: Mach, CL, CD, CM, thrust, normal load factor."""
@@ -245,14 +292,22 @@ class Reference:
     def simulate(self, x0, t_end, controls, t_eval=None, rtol=1e-10, atol=1e-9):
         """Integrate from x0 for t_end seconds; ``controls(t) -> Controls`` (or a Controls).
 
-        Returns (t, X) with X of shape (len(t), 5).  solve_ivp's DOP853 at tight
-        tolerance; the card functions' kinks and any control steps are handled
-        by limiting the step to 5 ms so no corner is stepped over blind.
+        Returns (t, X) with X of shape (len(t), 10), its columns in
+        :data:`STATE` order.  solve_ivp's DOP853 at tight tolerance.  Controls
+        that vary in time limit the step to 5 ms, because the solver cannot see
+        a step in a control that falls inside one of its steps.  Constant
+        controls need no limit: the cards' kinks lie in the state, where every
+        stage of a step samples them and the error control shrinks the step
+        across them (30 s across the M 0.9 and 30,000 ft taps agree with a
+        5 ms limit to 1e-8 of each state's range).
         """
         from scipy.integrate import solve_ivp
-        u = controls if callable(controls) else (lambda t, c=controls: c)
-        sol = solve_ivp(lambda t, x: self.derivatives(x, u(t)), (0.0, t_end), np.asarray(x0, float),
-                        method="DOP853", rtol=rtol, atol=atol, t_eval=t_eval, max_step=5e-3)
+        if callable(controls):
+            rates, max_step = (lambda t, x: self.derivatives(x, controls(t))), 5e-3
+        else:
+            rates, max_step = (lambda t, x: self.derivatives(x, controls)), np.inf
+        sol = solve_ivp(rates, (0.0, t_end), np.asarray(x0, float),
+                        method="DOP853", rtol=rtol, atol=atol, t_eval=t_eval, max_step=max_step)
         if not sol.success:
             raise RuntimeError(f"reference integration failed: {sol.message}")
         return sol.t, sol.y.T

@@ -32,10 +32,13 @@ def test_trim_m09_30000ft_is_the_reports_sanity_check(ref):
 
 
 def test_sixty_seconds_from_trim_holds_altitude_and_speed(ref):
+    # steady flight stays put: from the trim (its rates below 1e-7) the reference drifts some 4e-6 ft and
+    # 4e-7 ft/s in a minute, while a start only 1e-4 deg of alpha off the trim drifts 0.017 ft and fails
     tr = trim(0.9, 30000, ref)
     t, X = ref.simulate(tr.state, 60.0, tr.controls, t_eval=np.linspace(0, 60, 601))
-    assert np.max(np.abs(X[:, 9] - 30000)) < 50.0
-    assert np.max(np.abs(X[:, 0] - tr.V)) < 5.0
+    assert t[-1] == 60.0
+    assert np.max(np.abs(X[:, 9] - 30000)) < 1e-2
+    assert np.max(np.abs(X[:, 0] - tr.V)) < 1e-3
 
 
 def test_modes_predict_the_nonlinear_time_response(ref):
