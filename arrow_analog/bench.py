@@ -88,7 +88,7 @@ def _time(fn, repeat):
 
 def arrow_steps_per_s(scenario, repeat) -> float:
     """RK4 steps per second of the Arrow patch flying a scenario from its trim."""
-    from .scenario import load_scenario, set_up
+    from .flight.scenario import load_scenario, set_up
     sc = load_scenario(scenario)
     m, _trim, st, _x0 = set_up(sc)
     n = int(round(sc.t_end / sc.dt))

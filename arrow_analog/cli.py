@@ -46,7 +46,7 @@ def cmd_run(args) -> int:
     from .machine import LoopError, load
     from .netlist import PatchError
     from .recording import free_name
-    from .scenario import is_scenario
+    from .flight.scenario import is_scenario
 
     default_job = args.patch is None
     patch = Path(args.patch) if args.patch else DEFAULT_PATCH
@@ -91,7 +91,7 @@ def _fly(args, path, default_job) -> int:
     from .machine import LoopError
     from .netlist import PatchError
     from .recording import free_name
-    from .scenario import ScenarioError, fly, load_scenario
+    from .flight.scenario import ScenarioError, fly, load_scenario
 
     if args.modes:
         return _fail("arrow-analog: --modes does not apply to a scenario, which starts in OP from its trim")
@@ -175,7 +175,7 @@ def cmd_check(args) -> int:
           f"{len(prog.net_names)} nets, {prog.n_states} states, {len(prog.loops)} high-gain loop(s)")
     if not args.static:
         return 0
-    from .flight.arrow import check_report, static_check
+    from .flight.static import check_report, static_check
     from .flight.reference import Reference
     from .flight.trim import NoTrim, trim
     from .machine import Machine
@@ -185,7 +185,10 @@ def cmd_check(args) -> int:
     except NoTrim as e:
         return _fail(str(e))
     print(f"at the {tr.report()}")
-    readings = static_check(Machine(prog), tr.state, tr.controls, ref)
+    try:
+        readings = static_check(Machine(prog), tr.state, tr.controls, ref)
+    except PatchError as e:
+        return _fail(f"{args.patch}: no static check: the reference's states and controls are not all on it:\n{e}")
     print(check_report(readings, args.tol))
     return 1 if any(abs(r.error) > args.tol for r in readings) else 0
 
@@ -230,8 +233,8 @@ def cmd_trim(args) -> int:
 
 
 def _print_modes(ref, tr, machine=None):
-    from .flight.arrow import load_arrow, patch_modes
-    from .flight.modes import modes, modes_table
+    from .flight.arrow import load_arrow
+    from .flight.modes import modes, modes_table, patch_modes
     print("modes of the patch, linearized about the trim:")
     print("  " + modes_table(patch_modes(machine or load_arrow(), tr)).replace("\n", "\n  "))
     print("modes of the engineering reference, for comparison:")
@@ -254,7 +257,7 @@ def cmd_envelope(args) -> int:
 
 
 def cmd_scaling(args) -> int:
-    from .flight.arrow import scaling_survey, scaling_report
+    from .flight.scaling import scaling_report, scaling_survey
     survey = scaling_survey(progress=True)
     print(scaling_report(survey, low=args.low))
     return 1 if any(s.overloaded for s in survey) else 0

@@ -16,6 +16,9 @@ import numpy as np
 from .reference import Reference
 from .trim import ALPHA_MAX, NoTrim, trim
 
+#: the Mach scan's ends: the cards run to M 2.5; below M 0.2 nobody flies level
+GRID = (0.2, 2.5)
+
 
 @dataclass(frozen=True)
 class EnvelopeRow:
@@ -78,9 +81,6 @@ def level_envelope(ref: Reference | None = None, altitudes=None, mach_step=0.05,
     if progress:
         sys.stderr.write("\n")
     return rows
-
-
-GRID = (0.2, 2.5)     # the scan's ends: the cards run to M 2.5; below M 0.2 nobody flies level
 
 
 def envelope_table(rows) -> str:

@@ -8,6 +8,9 @@ is the short period, the slower the phugoid, the real root near zero the
 height mode; laterally the complex pair is the Dutch roll, the fast real
 root the roll subsidence, the slow one the spiral, and the zero root the
 heading (ψ does not feed back).
+
+:func:`modes` takes the reference's Jacobian; :func:`patch_modes` the patch's
+own, the machine settled in OP mode about the trim (:func:`patch_jacobian`).
 """
 from __future__ import annotations
 
@@ -15,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .arrow import settings, state_integrators
 from .reference import LATERAL, LONGITUDINAL, STATE, Reference
 from .trim import Trim
 
@@ -87,6 +91,18 @@ def patch_jacobian(machine, x_volts, settings: dict, step: float = 1e-3, states=
 def modes(ref: Reference, tr: Trim) -> list[Mode]:
     """The modes of the reference at a trim."""
     return modes_of(jacobian(ref, tr), STATE)
+
+
+def patch_modes(machine, tr: Trim) -> list[Mode]:
+    """The modes of the patch itself, linearized about the trim (see :func:`patch_jacobian`)."""
+    st = settings(machine, tr.state, tr.controls)
+    par = machine.par.copy()
+    for k, v in st.items():
+        machine.set(k, v, par)
+    x = machine.program.initial_state(par)
+    integrators = state_integrators(machine.patch)
+    states = [machine.program.state_of[integrators[name][0]] for name in STATE]
+    return modes_of(patch_jacobian(machine, x, st, states=states), STATE)
 
 
 def modes_of(J, names) -> list[Mode]:

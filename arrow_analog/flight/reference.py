@@ -67,7 +67,10 @@ import numpy as np
 from ..cards import load_cards
 from . import aircraft as ac
 
+#: the state, in the order of :meth:`Reference.derivatives` (the quantities of the patch's integrators)
 STATE = ("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "h")
+#: the pilot's controls, fields of :class:`Controls` (the quantities of the patch's control inputs)
+CONTROLS = ("de", "da", "dr", "pla")
 LONGITUDINAL = ("V", "alpha", "q", "theta", "h")
 LATERAL = ("beta", "p", "r", "phi", "psi")
 # the sheets' constants as printed (the machine's pot settings), not recomputed

@@ -1,9 +1,9 @@
-"""Scenarios: a starting condition, pilot inputs and a run length, as data.
+"""Scenarios: a starting condition, pilot inputs and a run length for the Arrow patch, as data.
 
 A scenario file::
 
     scenario: 1 degree elevator doublet at M 0.9, 30,000 ft
-    patch: ../patches/arrow          # relative to this file
+    patch: ../patches/arrow          # relative to this file (default: the Arrow patch shipped)
     trim: {mach: 0.9, alt: 30000}    # the start: steady level flight (the reference's trim)
     ics: {beta: 2.0, phi: 10.0}      # optional: states set explicitly, on top of the trim
                                      # (V ft/s, alpha beta phi theta psi deg, p q r deg/s, h ft)
@@ -17,6 +17,10 @@ A scenario file::
 Input shapes are those of the ``input`` element (step, ramp, pulse, doublet,
 sine, table, constant).  Files are read with ``yaml.safe_load``; nothing in
 them is executed.
+
+The inputs are an overlay on the patch's control inputs, found by their
+nets' quantities (:func:`~arrow_analog.flight.arrow.control_inputs`): the
+loaded patch is not edited.
 """
 from __future__ import annotations
 
@@ -25,11 +29,16 @@ from pathlib import Path
 
 import yaml
 
-from .errors import AnalogError, PatchError, Problem
-from .signals import signal_problem
+from ..errors import AnalogError
+from ..machine import Machine
+from ..netlist import Patch, load_patch
+from ..program import compile_patch
+from ..signals import signal_problem
+from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings
+from .reference import CONTROLS, STATE, Reference
+from .trim import trim
 
 _KEYS = {"scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "record", "every"}
-DEFAULT_RECORD = ["2a", "2q", "2th", "-V/50", "h/800", "10nz"]
 
 
 class ScenarioError(AnalogError, ValueError):
@@ -38,6 +47,8 @@ class ScenarioError(AnalogError, ValueError):
 
 @dataclass
 class Scenario:
+    """What to fly: the patch, the trim condition (Mach, ft), explicit ics, the pilot's inputs, the run."""
+
     name: str
     patch: Path
     mach: float
@@ -79,11 +90,10 @@ def load_scenario(path) -> Scenario:
     extra = set(doc) - _KEYS
     if extra:
         raise ScenarioError(f"{where}: unknown key {sorted(extra)[0]!r} (keys: {', '.join(sorted(_KEYS))})")
-    trim = doc.get("trim") or {}
-    if not isinstance(trim, dict) or set(trim) - {"mach", "alt"} or not all(
-            isinstance(trim.get(k), (int, float)) for k in ("mach", "alt")):
+    condition = doc.get("trim") or {}
+    if not isinstance(condition, dict) or set(condition) - {"mach", "alt"} or not all(
+            isinstance(condition.get(k), (int, float)) for k in ("mach", "alt")):
         raise ScenarioError(f"{where}: trim: give {{mach: M, alt: FT}}")
-    from .flight.reference import STATE
     ics = doc.get("ics") or {}
     if not isinstance(ics, dict):
         raise ScenarioError(f"{where}: ics: a mapping of state: value ({', '.join(STATE)})")
@@ -93,7 +103,6 @@ def load_scenario(path) -> Scenario:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ScenarioError(f"{where}: ics: {name}: a number, not {value!r}")
     inputs = doc.get("inputs") or {}
-    from .flight.arrow import CONTROLS
     if not isinstance(inputs, dict):
         raise ScenarioError(f"{where}: inputs: a mapping of control: signal")
     for name, sig in inputs.items():
@@ -102,7 +111,7 @@ def load_scenario(path) -> Scenario:
         problem = signal_problem(sig)
         if problem:
             raise ScenarioError(f"{where}: inputs: {name}: {problem}")
-    patch = Path(doc.get("patch", "../patches/arrow"))
+    patch = Path(doc["patch"]) if "patch" in doc else PATCH
     if not patch.is_absolute():
         patch = (path.parent / patch).resolve()
     record = doc.get("record", DEFAULT_RECORD)
@@ -111,9 +120,10 @@ def load_scenario(path) -> Scenario:
     for key in ("t_end", "dt"):
         if key in doc and (not isinstance(doc[key], (int, float)) or doc[key] <= 0):
             raise ScenarioError(f"{where}: {key}: a positive number of seconds")
-    return Scenario(name=str(doc.get("scenario", path.stem)), patch=patch, mach=float(trim["mach"]),
-                    alt=float(trim["alt"]), inputs=dict(inputs), ics={k: float(v) for k, v in ics.items()}, t_end=float(doc.get("t_end", 30.0)),
-                    dt=float(doc.get("dt", 1e-3)), every=int(doc.get("every", 1)), record=record, file=where)
+    return Scenario(name=str(doc.get("scenario", path.stem)), patch=patch, mach=float(condition["mach"]),
+                    alt=float(condition["alt"]), inputs=dict(inputs), ics={k: float(v) for k, v in ics.items()},
+                    t_end=float(doc.get("t_end", 30.0)), dt=float(doc.get("dt", 1e-3)), every=int(doc.get("every", 1)),
+                    record=record, file=where)
 
 
 @dataclass
@@ -128,19 +138,15 @@ class Flight:
     start: object = None          # the state flown from: the trim, with any explicit ics
 
 
-def build_machine(patch, inputs: dict):
-    """The patch compiled with the scenario's input signals on its control inputs (an overlay: the patch is not edited)."""
-    from .flight.arrow import CONTROLS
-    from .machine import Machine
-    from .netlist import load_patch
-    from .program import compile_patch
-    p = load_patch(patch)
-    overlay = {}
-    for name, sig in inputs.items():
-        block, net = CONTROLS[name]
-        if block not in p.blocks:
-            raise PatchError([Problem(str(patch), None, block, f"the scenario's control {name} needs input block {block}")])
-        overlay[block] = {"signal": sig, "units": "eng"}
+def build_machine(patch, inputs: dict) -> Machine:
+    """The patch (a path, or a loaded :class:`~arrow_analog.netlist.Patch`) compiled with the inputs' signals.
+
+    ``inputs`` maps a control to its signal, in the control's units; each goes
+    on the control's input block as an overlay: the patch is not edited.
+    """
+    p = patch if isinstance(patch, Patch) else load_patch(patch)
+    blocks = control_inputs(p)
+    overlay = {blocks[name][0]: {"signal": sig, "units": "eng"} for name, sig in inputs.items()}
     return Machine(compile_patch(p, inputs=overlay))
 
 
@@ -150,9 +156,6 @@ def set_up(sc: Scenario, ref=None):
     The reference is trimmed at the scenario's condition, any explicit ``ics``
     go on top of the trim, and ``settings`` are the machine settings there.
     """
-    from .flight.arrow import settings
-    from .flight.reference import STATE, Reference
-    from .flight.trim import trim
     tr = trim(sc.mach, sc.alt, ref or Reference())
     m = build_machine(sc.patch, sc.inputs)
     x0 = tr.state.copy()
