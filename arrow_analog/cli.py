@@ -6,10 +6,25 @@ printed as one line (or a ``file:line: element: message`` list), never a traceba
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
 from . import __version__
+from .bench import main as bench_main
+from .cards import card_summary, load_cards
+from .elements import describe_kinds
+from .errors import AnalogError, PatchError
+from .flight.arrow import load_arrow, settings
+from .flight.envelope import envelope_table, level_envelope
+from .flight.modes import modes, modes_table, patch_modes
+from .flight.reference import Reference
+from .flight.scaling import scaling_report, scaling_survey
+from .flight.scenario import fly, is_scenario, load_scenario
+from .flight.trim import trim
+from .machine import load
+from .plots import draw_cards, envelope_figure, save, strip_chart
+from .recording import free_name, may_write
 from .resources import data_path, shipped
 
 DEFAULT_PATCH = data_path("examples", "arrow_elevator_doublet.yaml")
@@ -57,11 +72,6 @@ def _fail(message: str, code: int = 1):
 
 
 def cmd_run(args) -> int:
-    from .machine import LoopError, load
-    from .netlist import PatchError
-    from .recording import free_name
-    from .flight.scenario import is_scenario
-
     default_job = args.patch is None
     patch = _patch_path(args.patch) if args.patch else DEFAULT_PATCH
     if is_scenario(patch):
@@ -70,19 +80,14 @@ def cmd_run(args) -> int:
         m = load(patch)
     except PatchError as e:
         return _fail(f"{patch}: the patch has {len(e.problems)} problem(s):\n{e}")
-    settings = _parse_set(args.set)
+    set_ = _parse_set(args.set)
     nets = [n.strip() for n in args.nets.split(",")] if args.nets else None
     for n in nets or ():
         if n not in m.program.net_index:
             return _fail(f"arrow-analog: --nets: no net {n!r} in {patch}")
-    try:
-        rec = m.run(args.t_end, dt=args.dt, method=args.method, every=args.every, set=settings,
-                    modes=_parse_modes(args.modes), halt_on_overload=args.halt_on_overload,
-                    progress=True if args.progress else None)
-    except (KeyError, ValueError) as e:
-        return _fail(f"arrow-analog: {e.args[0] if e.args else e}")
-    except LoopError as e:
-        return _fail(f"arrow-analog: {e}")
+    rec = m.run(args.t_end, dt=args.dt, method=args.method, every=args.every, set=set_,
+                modes=_parse_modes(args.modes), halt_on_overload=args.halt_on_overload,
+                progress=True if args.progress else None)
     title = m.patch.title or patch.stem
     print(f"{patch}: {title}")
     print(f"  {len(m.patch.blocks)} blocks, {len(m.integrators())} integrators; "
@@ -100,32 +105,21 @@ def cmd_run(args) -> int:
 
 def _fly(args, path, default_job) -> int:
     """Run a scenario: trim, modes, the flight, peaks, overloads, recording and strip chart."""
-    from .flight.reference import Reference
-    from .flight.trim import NoTrim
-    from .machine import LoopError
-    from .netlist import PatchError
-    from .recording import free_name
-    from .flight.scenario import ScenarioError, fly, load_scenario
-
     if args.modes:
         return _fail("arrow-analog: --modes does not apply to a scenario, which starts in OP from its trim")
+    sc = load_scenario(path)
+    if args.t_end_given:
+        sc.t_end = args.t_end
+    if args.dt_given:
+        sc.dt = args.dt
+    if args.every != 1:
+        sc.every = args.every
+    if args.nets:
+        sc.record = [n.strip() for n in args.nets.split(",")]
+    ref = Reference()
     try:
-        sc = load_scenario(path)
-        if args.t_end_given:
-            sc.t_end = args.t_end
-        if args.dt_given:
-            sc.dt = args.dt
-        if args.every != 1:
-            sc.every = args.every
-        if args.nets:
-            sc.record = [n.strip() for n in args.nets.split(",")]
-        ref = Reference()
         flight = fly(sc, ref, progress=True if args.progress else None, method=args.method,
                      set=_parse_set(args.set), halt_on_overload=args.halt_on_overload)
-    except (ScenarioError, NoTrim, LoopError) as e:
-        return _fail(f"arrow-analog: {e}")
-    except (KeyError, ValueError) as e:
-        return _fail(f"arrow-analog: {e.args[0] if e.args else e}")
     except PatchError as e:
         return _fail(f"{sc.patch}: the patch has {len(e.problems)} problem(s):\n{e}")
     m, rec, tr = flight.machine, flight.recording, flight.trim
@@ -144,7 +138,6 @@ def _fly(args, path, default_job) -> int:
 
 
 def _write(args, rec, out, plot, nets, title, m) -> int:
-    from .recording import may_write
     if out:
         out = Path(out)
         if not may_write(out, args.force):
@@ -153,7 +146,6 @@ def _write(args, rec, out, plot, nets, title, m) -> int:
         rec.save(out, overwrite=True)
         print(f"recording: {out}")
     if plot:
-        from .plots import strip_chart
         plot = Path(plot)
         if not may_write(plot, args.force):
             return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
@@ -208,18 +200,12 @@ def cmd_check(args) -> int:
 
 
 def cmd_kinds(args) -> int:
-    from .elements import describe_kinds
     print(describe_kinds())
     return 0
 
 
 def cmd_cards(args) -> int:
-    from .cards import CardError, card_summary, load_cards
-    from .plots import draw_cards
-    try:
-        cards = load_cards(args.card_set, path=args.path)
-    except CardError as e:
-        return _fail(f"arrow-analog: {e}")
+    cards = load_cards(args.card_set, path=args.path)
     print(card_summary(cards))
     if args.plot:
         files = draw_cards(cards, args.plot)
@@ -228,16 +214,10 @@ def cmd_cards(args) -> int:
 
 
 def cmd_trim(args) -> int:
-    from .flight.reference import Reference
-    from .flight.trim import NoTrim, trim
     ref = Reference()
-    try:
-        tr = trim(args.mach, args.alt, ref)
-    except NoTrim as e:
-        return _fail(str(e))
+    tr = trim(args.mach, args.alt, ref)
     print(tr.report())
     if args.cmd == "trim":
-        from .flight.arrow import load_arrow, settings
         st = settings(load_arrow(), tr.state, tr.controls)
         print("machine settings (IC and input offsets, volts):")
         for k, v in st.items():
@@ -248,8 +228,6 @@ def cmd_trim(args) -> int:
 
 
 def _print_modes(ref, tr, machine=None):
-    from .flight.arrow import load_arrow
-    from .flight.modes import modes, modes_table, patch_modes
     print("modes of the patch, linearized about the trim:")
     print("  " + modes_table(patch_modes(machine or load_arrow(), tr)).replace("\n", "\n  "))
     print("modes of the engineering reference, for comparison:")
@@ -257,29 +235,24 @@ def _print_modes(ref, tr, machine=None):
 
 
 def cmd_envelope(args) -> int:
-    from .flight.envelope import draw_envelope, envelope_table, level_envelope
-    from .recording import free_name, may_write
     rows = level_envelope(progress=True)
     print("level-flight envelope of the engineering reference (cards cg29):")
     print(envelope_table(rows))
     plot = Path(args.plot) if args.plot else free_name(Path("out") / "envelope.png")
     if not may_write(plot, args.force):
         return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
-    plot.parent.mkdir(parents=True, exist_ok=True)
-    draw_envelope(rows, plot)
+    save(envelope_figure(rows), plot)
     print(f"envelope chart: {plot}")
     return 0
 
 
 def cmd_scaling(args) -> int:
-    from .flight.scaling import scaling_report, scaling_survey
     survey = scaling_survey(progress=True)
     print(scaling_report(survey, low=args.low))
     return 1 if any(s.overloaded for s in survey) else 0
 
 
 def cmd_bench(args) -> int:
-    from .bench import main as bench_main
     return bench_main(args)
 
 
@@ -356,9 +329,26 @@ def main(argv=None) -> int:
         p.print_help()
         return 2
     try:
-        return args.func(args)
+        code = args.func(args)
+        sys.stdout.flush()                   # a closed pipe shows here, not at exit
+        return code
+    except PatchError as e:
+        return _fail(f"{len(e.problems)} problem(s):\n{e}")
+    except AnalogError as e:             # every error about what the command was given: one line
+        return _fail(f"arrow-analog: {e}")
+    except OSError as e:
+        if isinstance(e, BrokenPipeError):
+            return _closed_output()
+        return _fail(f"arrow-analog: {e.filename or ''}{': ' if e.filename else ''}{e.strerror or e}")
     except KeyboardInterrupt:
         return _fail("interrupted", 130)
+
+
+def _closed_output() -> int:
+    """The reader of our output went away (``arrow-analog trim | head``): leave quietly."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    return 128 + 13                      # as a shell reports a command ended by SIGPIPE
 
 
 if __name__ == "__main__":

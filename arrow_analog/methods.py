@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import SettingError
+
 
 @dataclass(frozen=True)
 class Tableau:
@@ -47,8 +49,8 @@ METHODS = {m.name: m for m in (EULER, HEUN, MIDPOINT, RK4)}
 
 
 def method(name: str) -> Tableau:
-    """The tableau called ``name``; ValueError naming the choices otherwise."""
+    """The tableau called ``name``; :class:`SettingError` (a ValueError) naming the choices otherwise."""
     try:
-        return METHODS[name.lower()]
+        return METHODS[str(name).lower()]
     except KeyError:
-        raise ValueError(f"unknown method {name!r}: choose one of {', '.join(METHODS)}") from None
+        raise SettingError(f"unknown method {name!r}: choose one of {', '.join(METHODS)}") from None

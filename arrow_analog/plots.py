@@ -145,8 +145,32 @@ def draw_cards(cards: dict, outdir) -> list[Path]:
     return written
 
 
+# --------------------------------------------------------------------------- the level-flight envelope
+def envelope_figure(rows):
+    """The level-flight envelope (:func:`arrow_analog.flight.envelope.level_envelope`): Mach range at each altitude."""
+    fig = _figure((7, 5.5))
+    ax = fig.add_subplot(1, 1, 1)
+    for which, color in (("military", "tab:blue"), ("afterburner", "tab:red")):
+        pts = [(getattr(r, which), r.h) for r in rows if getattr(r, which)]
+        if not pts:
+            continue
+        lo = [(p[0][0], p[1]) for p in pts]
+        hi = [(p[0][1], p[1]) for p in pts]
+        outline = lo + hi[::-1]
+        ax.plot([p[0] for p in outline], [p[1] / 1000 for p in outline], color=color, lw=1.8, label=which)
+        ax.fill([p[0] for p in outline], [p[1] / 1000 for p in outline], color=color, alpha=0.08)
+    ax.set_xlabel("Mach number")
+    ax.set_ylabel("altitude (1000 ft)")
+    ax.set_title("Arrow level-flight envelope from the function cards (c.g. 0.29 c, 55,000 lb)", fontsize=9)
+    ax.grid(True, lw=0.3)
+    ax.legend()
+    fig.tight_layout()
+    return fig
+
+
 def _safe_filename(text: str) -> str:
     return "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in text)
 
 
-__all__ = ["save", "strip_chart_figure", "strip_chart", "card_figure", "draw_cards", "CHART_REACH"]
+__all__ = ["save", "strip_chart_figure", "strip_chart", "card_figure", "draw_cards", "envelope_figure",
+           "CHART_REACH"]

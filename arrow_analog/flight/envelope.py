@@ -94,28 +94,3 @@ def envelope_table(rows) -> str:
     lines = [f"{'altitude ft':>12}   {'military: Mach':<22}{'afterburner: Mach':<22}"]
     lines += [f"{r.h:>12,.0f}   {rng(r.military):<22}{rng(r.afterburner):<22}" for r in rows]
     return "\n".join(lines)
-
-
-def draw_envelope(rows, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 5.5))
-    for which, color in (("military", "tab:blue"), ("afterburner", "tab:red")):
-        pts = [(getattr(r, which), r.h) for r in rows if getattr(r, which)]
-        if not pts:
-            continue
-        lo = [(p[0][0], p[1]) for p in pts]
-        hi = [(p[0][1], p[1]) for p in pts]
-        outline = lo + hi[::-1]
-        ax.plot([p[0] for p in outline], [p[1] / 1000 for p in outline], color=color, lw=1.8, label=which)
-        ax.fill([p[0] for p in outline], [p[1] / 1000 for p in outline], color=color, alpha=0.08)
-    ax.set_xlabel("Mach number")
-    ax.set_ylabel("altitude (1000 ft)")
-    ax.set_title("Arrow level-flight envelope from the function cards (c.g. 0.29 c, 55,000 lb)", fontsize=9)
-    ax.grid(True, lw=0.3)
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
