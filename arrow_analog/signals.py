@@ -29,6 +29,7 @@ table      [[t, v], ...]                   linear between points, held after the
 """
 from __future__ import annotations
 
+import bisect
 import difflib
 import math
 
@@ -138,6 +139,34 @@ def corners(sig) -> list[float]:
     return [] if pts is None else sorted({p[0] for p in pts})
 
 
+def signal_function(sig, scale: float = 1.0):
+    """The signal as a function of one time t (a float), for solvers that ask one instant at a time.
+
+    The same values as :func:`evaluate`, bit for bit, at a fraction of its cost per call.
+
+    >>> f = signal_function({"doublet": {"t": 1, "width": 0.5, "v": 10}})
+    >>> [f(t) for t in (0.5, 1.0, 1.25, 1.5, 3.0)]
+    [0.0, 10.0, 10.0, -10.0, 0.0]
+    """
+    pts = signal_points(sig, scale)
+    if pts is None:
+        a, f, ph, off = sine_parameters(sig, scale)
+        w, phase = 2.0 * math.pi * f, ph * (math.pi / 180.0)
+        return lambda t: float(a * np.sin(w * t + phase) + off)
+    ts = [p[0] for p in pts]
+    vs = [p[1] for p in pts]
+    last = len(ts) - 1
+
+    def value(t: float) -> float:
+        j = bisect.bisect_right(ts, t) - 1     # a repeated time is a jump: the later point holds
+        if j < 0:
+            return vs[0]
+        if j >= last:
+            return vs[last]
+        return vs[j] + (vs[j + 1] - vs[j]) * (t - ts[j]) / (ts[j + 1] - ts[j])
+    return value
+
+
 def evaluate(sig, t, scale: float = 1.0) -> np.ndarray:
     """The signal at times ``t`` (array-like), as the kernel computes it.
 
@@ -166,4 +195,4 @@ def evaluate(sig, t, scale: float = 1.0) -> np.ndarray:
     return np.where(j < 0, vs[0], np.where(j >= len(ts) - 1, vs[-1], lin))
 
 
-__all__ = ["SHAPES", "is_number", "signal_problem", "signal_points", "sine_parameters", "corners", "evaluate"]
+__all__ = ["SHAPES", "is_number", "signal_problem", "signal_points", "sine_parameters", "corners", "evaluate", "signal_function"]

@@ -2,7 +2,7 @@
 
 :func:`reference_flight` integrates the engineering reference through the
 same pilot inputs the patch flew (the inputs evaluated by
-:func:`~arrow_analog.signals.evaluate`, with the kernel's meaning);
+:func:`~arrow_analog.signals.signal_function`, with the kernel's meaning);
 :func:`agreement` reads each integrator of the patch's recording against it,
 in machine volts.
 """
@@ -12,7 +12,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..signals import corners, evaluate
+from ..signals import corners, signal_function
 from .arrow import state_integrators
 from .reference import STATE, Controls, Reference
 
@@ -27,9 +27,10 @@ def reference_flight(ref: Reference, x0, trim_controls: Controls, inputs: dict, 
     """
     from scipy.integrate import solve_ivp
 
+    shapes = {name: signal_function(sig) for name, sig in inputs.items()}
+
     def u(tt):
-        return replace(trim_controls, **{name: getattr(trim_controls, name) + float(evaluate(sig, tt))
-                                         for name, sig in inputs.items()})
+        return replace(trim_controls, **{name: getattr(trim_controls, name) + f(tt) for name, f in shapes.items()})
 
     breaks = sorted({c for sig in inputs.values() for c in corners(sig) if 0 < c < t[-1]})
     edges = [0.0] + breaks + [float(t[-1])]
