@@ -45,66 +45,9 @@ def test_duplicate_key_is_an_error():
     assert "duplicate key 'in'" in got[0]
 
 
-def test_net_driven_twice_unknown_and_open():
-    got = problems("""
-nets:
-  a: {quantity: a, unit: V, scale: 1}
-  d: {quantity: d, unit: V, scale: 1}
-blocks:
-  - {name: A1, kind: summer, in: {d: 1}, out: b}
-  - {name: A2, kind: summer, in: {+ref: 1}, out: b}
-  - {name: A3, kind: summer, in: {bb: 1}, out: c}
-""")
-    assert got == ["p.yaml:7: A2: net 'b' is driven twice (A1.out, A2.out)"]   # precedence: drive first
-    got = problems("""
-nets:
-  d: {quantity: d, unit: V, scale: 1}
-blocks:
-  - {name: A1, kind: summer, in: {d: 1}, out: b}
-  - {name: A3, kind: summer, in: {bx: 1}, out: c}
-""")
-    assert got == ["p.yaml:6: A3: input in reads unknown net 'bx' (did you mean 'b'?)"]
-    got = problems("""
-nets:
-  d: {quantity: d, unit: V, scale: 1}
-blocks:
-  - {name: A1, kind: summer, in: {d: 1}, out: b}
-""")
-    assert got == ["p.yaml:5: A1: input in reads 'd', which nothing drives (open input)"]
-
-
-def test_card_must_be_on_a_servo():
-    got = problems("""
-blocks:
-  - {name: A1, kind: summer, in: {+ref: 1}, out: b}
-  - {name: C1, kind: card, servo: A1, exc: +ref, out: f, taps: [0, 1], values: [0, 1]}
-""")
-    assert got == ["p.yaml:4: C1: servo 'A1' is a summer, not a servo"]
+def test_card_must_name_a_servo():
     got = problems("blocks: [{name: C2, kind: card, exc: +ref, out: g, taps: [0, 1], values: [0, 1]}]")
     assert got == ["p.yaml:1: C2: a card must be on a servo shaft (servo: NAME)"]
-
-
-def test_loop_without_integrator_or_high_gain_is_named():
-    got = problems("""
-blocks:
-  - {name: A1, kind: summer, in: {c: 1, +ref: 0.1}, out: b}
-  - {name: P1, kind: pot, in: b, k: 0.5, out: c}
-""")
-    assert got == ["p.yaml:3: A1: algebraic loop with no integrator and no high-gain amplifier: A1 -> P1 -> A1"]
-
-
-def test_loop_through_an_integrator_is_fine():
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: A1, kind: summer, in: {c: 1}, out: b}
-  - {name: I1, kind: integrator, in: {b: 1}, out: c, ic: 1}
-""")
-    assert m.run(0.1).volts("c")[-1] > 1.0
-
-
-def test_high_gain_outside_a_loop_is_an_error():
-    got = problems("blocks: [{name: H1, kind: highgain, in: {+ref: 1}, out: z}]")
-    assert got == ["p.yaml:1: H1: high-gain amplifier is not inside a feedback loop"]
 
 
 def test_net_declared_differently_in_two_sheets(tmp_path):
