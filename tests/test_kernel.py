@@ -1,28 +1,28 @@
-"""The kernel: its pure-Python twin, its order of accuracy, the machine unit."""
+"""The kernel: stepping and its order of accuracy, high-gain loops, the overload latch."""
+import dataclasses
+
 import numpy as np
 import pytest
 
 import arrow_analog
 from arrow_analog.kernel import _interp
 
-EXAMPLES = ["oscillator", "decay", "division", "card_sweep", "bang_bang", "overload"]
+
+# --------------------------------------------------------------------------- stepping
+def test_oscillator_rk4_1ms_within_1ppm_of_full_scale_after_10s(example, answer):
+    rec = example("oscillator").run(10.0, dt=1e-3)
+    t = rec.t
+    assert t[-1] == pytest.approx(10.0)
+    err_x = np.max(np.abs(rec.volts("x") - answer("oscillator", "x", t)))
+    err_y = np.max(np.abs(rec.volts("-y") - answer("oscillator", "-y", t)))
+    assert err_x < 1e-6 * 100 and err_y < 1e-6 * 100
+    # engineering units: -x has scale -1, so eng(-x) is x
+    np.testing.assert_allclose(rec.eng("-x"), rec.volts("x"), rtol=0, atol=1e-12)
 
 
-@pytest.mark.parametrize("name", EXAMPLES)
-@pytest.mark.parametrize("method", ["rk4", "euler"])
-def test_numba_kernel_equals_python_oracle_bit_for_bit(example, name, method):
-    m = example(name)
-    a = m.run(1.0, dt=5e-3, method=method)
-    b = m.run(1.0, dt=5e-3, method=method, engine="oracle")
-    assert np.array_equal(a.t, b.t)
-    assert np.array_equal(a.data, b.data)
-    assert [(o.element, o.first_time, o.peak) for o in a.overloads] == \
-           [(o.element, o.first_time, o.peak) for o in b.overloads]
-
-
-def _oscillator_error(example, dt, method):
+def _oscillator_error(example, answer, dt, method):
     rec = example("oscillator").run(2.0, dt=dt, method=method, record=["x"])
-    return abs(rec.volts("x")[-1] - 80 * np.cos(4.0))
+    return abs(rec.volts("x")[-1] - answer("oscillator", "x", 2.0))
 
 
 @pytest.mark.parametrize("method,order,dts", [
@@ -30,8 +30,8 @@ def _oscillator_error(example, dt, method):
     ("heun", 2, [0.02, 0.01, 0.005, 0.0025]),
     ("euler", 1, [0.004, 0.002, 0.001, 0.0005]),
 ])
-def test_convergence_order_over_step_sizes(example, method, order, dts):
-    errs = [_oscillator_error(example, dt, method) for dt in dts]
+def test_convergence_order_over_step_sizes(example, answer, method, order, dts):
+    errs = [_oscillator_error(example, answer, dt, method) for dt in dts]
     slopes = np.diff(np.log(errs)) / np.diff(np.log(dts))
     assert np.all(np.abs(slopes - order) < 0.15), slopes
 
@@ -47,84 +47,8 @@ def test_interp_exact_at_taps_clamped_outside():
     np.testing.assert_allclose([_interp(tx, ty, s, n, x) for x in u], np.interp(u, tx, ty), atol=1e-15)
 
 
-def test_summer_inverts_and_clips_at_machine_unit():
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: P1, kind: pot, in: +ref, k: 0.3, out: a}
-  - {name: A1, kind: summer, in: {a: 1, +ref: {R: 10}}, out: s}
-  - {name: A2, kind: summer, in: {a: 4}, out: big}
-  - {name: A3, kind: summer, in: {a: 1}, rf: 0.1, out: small}
-""")
-    v = m.settle()
-    assert v["s"] == pytest.approx(-(30 + 10)) and v["big"] == -100.0 and v["small"] == pytest.approx(-30.0)
-
-
-def test_nonlinear_elements():
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: IN, kind: input, signal: {ramp: {t0: 0, t1: 1, v0: -60, v1: 60}}, out: e}
-  - {name: L, kind: limiter, in: e, lo: -20, hi: 30, out: lim}
-  - {name: D, kind: deadzone, in: e, d: 10, out: dz}
-  - {name: DI, kind: diode, in: e, bias: 5, out: di}
-  - {name: DR, kind: diode, in: e, forward: 0, out: dr}
-  - {name: R, kind: relay, ctl: e, a: -ref, b: +ref, hysteresis: 20, out: rel}
-  - {name: S, kind: servo, in: {e: 1}, out: th}
-  - {name: RS, kind: resolver, servo: S, x: +ref, cos: c, sin: s, deg_per_volt: 1.5}
-""")
-    rec = m.run(1.0, dt=1e-3)
-    e = rec.volts("e")
-    np.testing.assert_allclose(rec.volts("lim"), np.clip(e, -20, 30), atol=1e-12)
-    np.testing.assert_allclose(rec.volts("dz"), np.sign(e) * np.maximum(np.abs(e) - 10, 0), atol=1e-12)
-    np.testing.assert_allclose(rec.volts("di"), np.maximum(e - 5, 0), atol=1e-12)
-    np.testing.assert_allclose(rec.volts("dr"), np.minimum(e, 0), atol=1e-12)
-    th = np.radians(1.5 * e)
-    np.testing.assert_allclose(rec.volts("c"), 100 * np.cos(th), atol=1e-11)
-    np.testing.assert_allclose(rec.volts("s"), 100 * np.sin(th), atol=1e-11)
-    rel = rec.volts("rel")       # starts dropped out; pulls in only above +10 V
-    assert np.all(rel[e < 10 - 1e-9] == -100.0) and np.all(rel[e > 10 + 0.2] == 100.0)
-
-
-def test_relay_hysteresis_drops_out_below_minus_half_band():
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: IN, kind: input, signal: {table: [[0, 0], [1, 50], [3, -50]]}, out: e}
-  - {name: R, kind: relay, ctl: e, a: gnd, b: +ref, hysteresis: 40, out: rel}
-""")
-    rec = m.run(3.0, dt=1e-3)
-    rel, t = rec.volts("rel"), rec.t
-    on = t[np.argmax(rel > 0)]
-    off = t[np.flatnonzero(rel > 0)[-1]]
-    assert on == pytest.approx(0.4, abs=2e-3)            # e rises past +20 V
-    assert off == pytest.approx(1 + 70 / 50, abs=2e-3)   # e falls past -20 V
-
-
-def test_second_order_servo_settles_and_respects_rate_limit():
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: IN, kind: input, signal: {step: {t: 0.0, v: 50}}, out: cmd}
-  - {name: S, kind: servo, in: {cmd: 1}, out: shaft, wn: 20, zeta: 0.7, rate: 100}
-""")
-    rec = m.run(3.0, dt=1e-3)
-    sh = rec.volts("shaft")
-    assert sh[-1] == pytest.approx(50.0, abs=1e-3)
-    assert np.max(np.diff(sh)) / 1e-3 <= 100.0 + 1e-6
-    assert sh[np.searchsorted(rec.t, 0.25)] < 30.0       # rate-limited: 25 V at 0.25 s
-
-
-def test_pot_loading_law_from_the_patch():
-    # pot 0.1 MΩ into a 1 MΩ input resistor: β = 10
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: P1, kind: pot, in: +ref, k: 0.5, r_pot: 0.1, out: a}
-  - {name: A1, kind: summer, in: {a: {R: 1.0}}, out: s}
-""")
-    assert m.settle()["a"] == pytest.approx(100 * 0.5 / (1 + 0.25 / 10), rel=1e-14)
-
-
 def test_stages_evaluating_only_the_derivative_cone_change_nothing():
     """Between commits only the blocks the states depend on are evaluated: bit-identical to all of them."""
-    import dataclasses
-
     from arrow_analog.bench import synthetic_machine
     from arrow_analog.machine import Machine
     m = synthetic_machine()
@@ -135,3 +59,111 @@ def test_stages_evaluating_only_the_derivative_cone_change_nothing():
     r1, r2 = m.run(2.0, dt=1e-3), whole.run(2.0, dt=1e-3)
     assert np.array_equal(r1.data, r2.data)
     assert np.array_equal(m.last_state, whole.last_state)
+
+
+# --------------------------------------------------------------------------- high-gain loops
+def test_division_by_high_gain_loop(example, answer):
+    rec = example("division").run(8.0, dt=1e-2)
+    y = 20 + 10 * rec.t
+    z = rec.volts("z")
+    # the finite-gain loop: z = -G x / (1 + G y / 100), solved to 1e-9 V
+    np.testing.assert_allclose(z, answer("division", "z", rec.t), rtol=0, atol=1e-8)
+    np.testing.assert_allclose(z, -1500 / y, rtol=1e-6)   # ideal, to the gain's 100/(G y)
+    assert not rec.overloads
+
+
+def test_division_loop_follows_a_step_in_its_gain():
+    """y steps 20 -> 90 V: the loop's old Jacobian is 4.5 times off, so it is found afresh, and z is exact at once."""
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: P1, kind: pot, in: +ref, k: 0.15, out: x}
+  - {name: Y, kind: input, signal: {step: {t: 0.5, v0: 20, v: 90}}, out: y}
+  - {name: M1, kind: multiplier, x: y, y: z, out: yz}
+  - {name: HG1, kind: highgain, in: {x: 1, yz: 1}, out: z}
+""")
+    rec = m.run(1.0, dt=1e-2)
+    G = 1e7
+    y = np.where(rec.t >= 0.5 - 1e-9, 90.0, 20.0)
+    np.testing.assert_allclose(rec.volts("z"), -G * 15 / (1 + G * y / 100), rtol=0, atol=1e-8)
+
+
+def test_loop_of_two_high_gain_amplifiers_solves_its_linear_system():
+    """Two coupled tears (the Jacobian needs a row swap): z = -(N + I/G)^-1 x at every step."""
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: X1, kind: input, signal: {ramp: {t0: 0, t1: 1, v0: 10, v1: 50}}, out: x1}
+  - {name: P2, kind: pot, in: +ref, k: 0.05, out: x2}
+  - {name: HG1, kind: highgain, in: {x1: 1, z1: 0.2, z2: 1}, out: z1}
+  - {name: HG2, kind: highgain, in: {x2: 1, z1: 1, z2: 0.3}, out: z2}
+""")
+    rec = m.run(1.0, dt=1e-2)
+    N = np.array([[0.2, 1.0], [1.0, 0.3]]) + np.eye(2) / 1e7
+    x = np.stack([10 + 40 * np.clip(rec.t, 0, 1), np.full_like(rec.t, 5.0)])
+    z = -np.linalg.solve(N, x)
+    np.testing.assert_allclose(rec.volts("z1"), z[0], rtol=0, atol=1e-8)
+    np.testing.assert_allclose(rec.volts("z2"), z[1], rtol=0, atol=1e-8)
+    assert m.program.loops == [(["HG1", "HG2"], ["HG1", "HG2"])]
+
+
+def test_loop_with_no_solution_is_an_error_naming_the_loop():
+    # z > 0 feeds back +100 V, z <= 0 feeds back -100 V: no z balances x = 50 V
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: P1, kind: pot, in: +ref, k: 0.5, out: x}
+  - {name: R1, kind: relay, ctl: z, a: -ref, b: +ref, out: r}
+  - {name: HG1, kind: highgain, in: {x: 1, r: 1}, out: z}
+""")
+    with pytest.raises(arrow_analog.LoopError, match="R1 -> HG1.*did not settle"):
+        m.run(0.1)
+
+
+def test_loop_whose_residual_ignores_its_tear_is_singular_and_named():
+    # nothing is fed back (the multiplier's x is ground) and z/G is lost against x at G = 1e300:
+    # the residual does not change with z, so its finite-difference Jacobian is exactly 0
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: P1, kind: pot, in: +ref, k: 0.5, out: x}
+  - {name: M1, kind: multiplier, x: gnd, y: z, out: yz}
+  - {name: HG1, kind: highgain, in: {x: 1, yz: 1}, out: z, gain: 1.0e+300}
+""", filename="p.yaml")
+    with pytest.raises(arrow_analog.LoopError, match=r"^p.yaml:5: loop M1 -> HG1 \(high-gain HG1\) "
+                                                     r"has a singular Jacobian .* at t = 0 s$"):
+        m.run(0.1)
+
+
+def test_high_gain_amplifier_without_feedback_saturates():
+    # no feedback through the multiplier (its x is ground): the amplifier overloads
+    m = arrow_analog.load_string("""
+blocks:
+  - {name: P1, kind: pot, in: +ref, k: 0.5, out: x}
+  - {name: M1, kind: multiplier, x: gnd, y: z, out: yz}
+  - {name: HG1, kind: highgain, in: {x: 1, yz: 1}, out: z}
+""")
+    rec = m.run(0.01)
+    assert rec.volts("z")[-1] == -100.0
+    assert rec.overloads[0].element == "HG1" and rec.overloads[0].peak == pytest.approx(5e8)
+
+
+# --------------------------------------------------------------------------- the overload latch
+def test_overload_latched_clamped_and_no_windup(example):
+    rec = example("overload").run(12.0, dt=1e-3)
+    by = {o.element: o for o in rec.overloads}
+    assert set(by) == {"A1", "I1"}
+    assert by["A1"].first_time == pytest.approx(100 / 60, abs=1e-3)
+    assert by["A1"].peak == pytest.approx(300.0, abs=1e-9)
+    assert by["A1"].time_overloaded == pytest.approx(8 + (100 - 100 / 3) / 20 - 100 / 60, abs=2e-3)
+    assert by["I1"].first_time == pytest.approx(5.0, abs=1.01e-3)
+    assert by["I1"].time_overloaded == pytest.approx(3.0, abs=2e-3)
+    x, t = rec.volts("x"), rec.t
+    assert np.all(np.abs(rec.volts("-3x")) <= 100.0)           # clipped at the machine unit
+    assert np.all(x[(t > 5.01) & (t < 7.99)] == 100.0)         # held at the limit
+    after = t > 8.01                                           # comes straight off: no wind-up
+    np.testing.assert_allclose(x[after], 100 - 20 * (t[after] - 8), atol=20 * 1e-3)
+    report = rec.overload_report()
+    assert "A1" in report and "I1" in report and "2 amplifiers" in report
+
+
+def test_halt_at_first_overload(example):
+    rec = example("overload").run(12.0, dt=1e-3, halt_on_overload=True)
+    assert rec.t[-1] == pytest.approx(100 / 60, abs=1e-3)
+    assert "halted" in rec.status and [o.element for o in rec.overloads] == ["A1"]
