@@ -1,10 +1,12 @@
-"""The kernel: stepping and its order of accuracy, high-gain loops, the overload latch."""
+"""The kernel: stepping and its order of accuracy, high-gain loops, the overload latch, chunking."""
 import dataclasses
+import inspect
 
 import numpy as np
 import pytest
 
 import arrow_analog
+from arrow_analog import kernel, machine, oracle
 from arrow_analog.kernel import _interp
 
 
@@ -167,3 +169,95 @@ def test_halt_at_first_overload(example):
     rec = example("overload").run(12.0, dt=1e-3, halt_on_overload=True)
     assert rec.t[-1] == pytest.approx(100 / 60, abs=1e-3)
     assert "halted" in rec.status and [o.element for o in rec.overloads] == ["A1"]
+
+
+# --------------------------------------------------------------------------- chunking
+def _same(a, b):
+    """Two recordings bit for bit: times, traces, overloads, status."""
+    assert np.array_equal(a.t, b.t)
+    assert np.array_equal(a.data, b.data)
+    assert [(o.element, o.first_time, o.peak, o.time_overloaded) for o in a.overloads] == \
+           [(o.element, o.first_time, o.peak, o.time_overloaded) for o in b.overloads]
+    assert a.status == b.status
+
+
+def _spy(monkeypatch, module, cuts=()):
+    """Replace ``module.run`` (the kernel or the oracle) by one that records each call's steps
+    (n0, n1) and, at each step number in ``cuts``, stops the call and resumes it in a new one."""
+    real = getattr(module.run, "unspied", module.run)
+    params = list(inspect.signature(getattr(real, "py_func", real)).parameters)
+    i0, i1, i_final = params.index("n0"), params.index("n1"), params.index("final")
+    calls = []
+
+    def run(*args):
+        args = list(args)
+        n0, n1, final = args[i0], args[i1], args[i_final]
+        for stop in [c for c in cuts if n0 < c < n1] + [n1]:
+            args[i0], args[i1], args[i_final] = n0, stop, final and stop == n1
+            calls.append((n0, stop))
+            status, n = real(*args)
+            if status != kernel.OK:
+                break
+            n0 = stop
+        return status, n
+    run.unspied = real
+    monkeypatch.setattr(module, "run", run)
+    return calls
+
+
+def _eventful(rec):
+    """The reference run really moves every piece of state the chunks must carry."""
+    assert set(np.unique(rec.volts("r"))) == {-100.0, 100.0}           # the relay switched
+    assert {o.element for o in rec.overloads} == {"A1", "I1"}          # the latch latched
+    assert np.ptp(rec.volts("z")) > 5 and np.ptp(rec.volts("sh")) > 50  # the loop and the servo moved
+    assert np.max(np.abs(np.diff(rec.volts("sh")) / np.diff(rec.t))) == pytest.approx(60)  # at its rate limit
+    assert np.any(rec.volts("w") == 5.0) and np.ptp(rec.volts("w")) > 1  # I2 reset to its IC, and ran
+
+
+#: steps at which to cut the stateful run: chunks of 1 step at the start; I1 held at the limit
+#: (250); at the HOLD switch and after it (400, 401); the relay pulled in, inside its dead band
+#: (480, 500, 1000: it would drop out if it forgot); at the OP switch (520, 521); the servo
+#: rate-limited (700); one step before the end
+CUTS = [1, 2, 3, 250, 400, 401, 480, 500, 520, 521, 700, 1000, 1099]
+
+
+@pytest.mark.parametrize("every", [1, 7])
+def test_kernel_calls_cut_anywhere_give_the_unchunked_run_bit_for_bit(stateful, monkeypatch, every):
+    """A run split into kernel calls of many sizes (1 step, 147, 399, ...) against one kernel call."""
+    calls = _spy(monkeypatch, kernel)
+    whole = stateful.run(every=every)
+    assert calls == [(0, 1100)]                       # the reference is one call: unchunked
+    _eventful(whole)
+    calls = _spy(monkeypatch, kernel, cuts=CUTS)
+    cut = stateful.run(every=every)
+    assert len(calls) == len(CUTS) + 1
+    _same(cut, whole)
+
+
+def test_machine_chunks_of_the_oracle_give_the_unchunked_run_bit_for_bit(stateful, monkeypatch):
+    """``Machine.run`` steps the oracle in chunks (of 500 steps): bit-identical to one numba call.
+
+    This runs the machine's own loop over chunks, so an error it made at a chunk
+    boundary would show here (numba and the oracle agree bit for bit on unchunked runs).
+    """
+    numba_calls = _spy(monkeypatch, kernel)
+    whole = stateful.run()
+    assert numba_calls == [(0, 1100)]
+    chunks = _spy(monkeypatch, oracle)
+    _same(stateful.run(engine="oracle"), whole)
+    assert len(chunks) >= 3                            # really chunked, at the machine's boundaries
+    assert [c[0] for c in chunks[1:]] == [c[1] for c in chunks[:-1]]
+
+
+def test_machine_chunk_size_does_not_change_a_numba_run(stateful, monkeypatch):
+    """With the numba chunk size a named constant, ``Machine.run`` chunked at 97 and 450 steps."""
+    if not hasattr(machine, "CHUNK_STEPS"):
+        pytest.skip("machine.CHUNK_STEPS does not exist: the chunk size is inline in Machine.run")
+    calls = _spy(monkeypatch, kernel)
+    whole = stateful.run()
+    assert calls == [(0, 1100)]
+    for size in (97, 450):
+        monkeypatch.setattr(machine, "CHUNK_STEPS", size)
+        calls.clear()
+        _same(stateful.run(), whole)
+        assert len(calls) == -(-1100 // size)
