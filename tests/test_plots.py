@@ -1,0 +1,39 @@
+"""Strip charts: written as a PNG of the expected size, with no display, an overloaded net drawn red."""
+import numpy as np
+import pytest
+
+from arrow_analog.plots import strip_chart
+from arrow_analog.recording import Recording
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.fixture(scope="module")
+def chart(tmp_path_factory):
+    """A strip chart of two nets, the second overloaded, in a folder that does not exist yet."""
+    t = np.linspace(0, 10, 1001)
+    rec = Recording(t=t, data=np.column_stack([30 * np.sin(t), np.clip(150 * np.cos(t), -100, 100)]),
+                    nets={"2q": ("pitch rate", "deg/s", 2.0), "-3x": ("x", "m", -3.0)})
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("MPLBACKEND", "Agg")
+        mp.delenv("DISPLAY", raising=False)
+        return strip_chart(rec, ["2q", "-3x"], tmp_path_factory.mktemp("plots") / "new" / "chart.png",
+                           title="a title", overloaded={"-3x"})
+
+
+def test_strip_chart_is_a_png_of_the_figure_size(chart):
+    data = chart.read_bytes()
+    assert chart.name == "chart.png" and data[:8] == PNG
+    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    assert (width, height) == (9 * 110, round((1.6 + 1.45 * 2) * 110))   # 9 in wide, 1.45 in a trace, 110 dpi
+    assert 20_000 < len(data) < 500_000
+
+
+def test_an_overloaded_net_is_drawn_red_and_the_others_blue(chart):
+    import matplotlib.image
+    img = matplotlib.image.imread(chart)[:, :, :3]
+    near = lambda rgb: np.all(np.abs(img - np.array(rgb)) < 0.02, axis=2)  # noqa: E731
+    red, blue = near((0.839, 0.153, 0.157)), near((0.122, 0.467, 0.706))    # tab:red, tab:blue
+    half = img.shape[0] // 2                   # the first trace is drawn above the second
+    assert blue[:half].sum() > 500 and blue[half:].sum() == 0
+    assert red[half:].sum() > 500 and red[:half].sum() == 0
