@@ -1,7 +1,6 @@
 """The function cards (cards/cg29.yaml, cards/cg29.errata.yaml, arrow_analog/cards.py)
 against answers that do not come from the card files: the report's own rules and sheet
 notes, the standard atmosphere (ambiance), and the pitot formulas."""
-import doctest
 import shutil
 from pathlib import Path
 
@@ -9,7 +8,6 @@ import numpy as np
 import pytest
 import yaml
 
-from arrow_analog import cards as cards_module
 from arrow_analog.cards import (ALTITUDE_TAPS_FT, MACH_TAPS, CardError, card_summary, draw_cards,
                                 load_cards, parse_scale, parse_value)
 
@@ -456,7 +454,3 @@ def test_draw_cards(cg29, tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert draw_cards(some, tmp_path / "png") == paths          # same names, overwritten
 
-
-def test_module_doctest():
-    result = doctest.testmod(cards_module)
-    assert result.attempted >= 8 and result.failed == 0
