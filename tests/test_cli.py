@@ -5,7 +5,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
+from arrow_analog import plots
 from arrow_analog.cli import main
 from arrow_analog.recording import Recording
 
@@ -40,19 +42,17 @@ def test_set_changes_a_parameter(tmp_path, capsys):
     assert f"{100 * np.exp(-0.25):.4f}" in capsys.readouterr().out
 
 
-def test_check_lists_every_problem_without_traceback(tmp_path):
+def test_check_lists_every_problem_without_traceback(tmp_path, capsys):
     bad = tmp_path / "bad.yaml"
     bad.write_text("blocks:\n  - {name: P1, kind: pot, in: +ref, k: 2, out: x}\n"
                    "  - {name: A1, kind: summer, in: {nope: 1}, out: y}\n")
     r = subprocess.run([sys.executable, "-m", "arrow_analog.cli", "check", str(bad)], capture_output=True, text=True)
     assert r.returncode == 1 and "Traceback" not in r.stdout + r.stderr
     assert f"{bad}:2: P1: k = 2 is outside [0, 1]" in r.stdout
+    # the same command in this process (the module's exit status is main's return value)
     bad.write_text("blocks:\n  - {name: A1, kind: summer, in: {nope: 1}, out: y}\n")
-    r = subprocess.run([sys.executable, "-m", "arrow_analog.cli", "check", str(bad)], capture_output=True, text=True)
-    assert r.returncode == 1 and "unknown net 'nope'" in r.stdout
-    r = subprocess.run([sys.executable, "-m", "arrow_analog.cli", "check", str(ROOT / "examples/division.yaml")],
-                       capture_output=True, text=True)
-    assert r.returncode == 0 and "clean" in r.stdout
+    assert main(["check", str(bad)]) == 1 and "unknown net 'nope'" in capsys.readouterr().out
+    assert main(["check", str(ROOT / "examples/division.yaml")]) == 0 and "clean" in capsys.readouterr().out
 
 
 def test_run_of_a_bad_patch_fails_cleanly(tmp_path, capsys):
@@ -62,12 +62,29 @@ def test_run_of_a_bad_patch_fails_cleanly(tmp_path, capsys):
     assert "k = 2 is outside" in capsys.readouterr().err
 
 
+def _card(number, name, tap_kind="mach", printed=None, scale="0.5"):
+    return {"number": number, "name": name, "ascii": name, "tap_kind": tap_kind, "scale": scale,
+            "load_resistor": 1.0, "input": "-100v", "output": "40M",
+            "printed": printed or [f"{0.1 * i:.1f}" for i in range(13)]}
+
+
 def test_cards_lists_and_plots(tmp_path, capsys):
-    assert main(["cards", "--plot", str(tmp_path)]) == 0
+    assert main(["cards"]) == 0                        # the report's cards: listed, not drawn
     text = capsys.readouterr().out
     assert "CL_alpha_R" in text and "blank" in text
-    pngs = sorted(tmp_path.glob("*.png"))
-    assert len(pngs) == 87
+    mine = tmp_path / "mine.yaml"                      # two cards and a blank one: one PNG per card drawn
+    mine.write_text(yaml.safe_dump({"card_set": "mine", "cards": [
+        _card(1, "f_one"), _card(2, "blank_two", "blank", [""] * 13, ""),
+        _card(3, "f_three", "altitude")]}), encoding="utf-8")
+    plots = tmp_path / "plots"
+    assert main(["cards", "--path", str(mine), "--plot", str(plots)]) == 0
+    text = capsys.readouterr().out
+    assert "f_one" in text and "blank" in text and f"2 card plots in {plots}" in text
+    pngs = sorted(plots.glob("*.png"))
+    assert [p.name for p in pngs] == ["card01_f_one.png", "card03_f_three.png"]
+    assert all(p.read_bytes()[:4] == b"\x89PNG" for p in pngs)
+    assert main(["cards", "--path", str(tmp_path / "none.yaml")]) == 1
+    assert "cannot read" in capsys.readouterr().err
 
 
 def test_every_example_runs_from_the_command_line():
@@ -86,8 +103,13 @@ def test_default_job_flies_the_arrow(tmp_path, monkeypatch, capsys):
     text = capsys.readouterr().out
     assert "trim at M 0.9, 30,000 ft" in text and "short period" in text and "Overloads: none" in text
     assert (tmp_path / "out" / "arrow_elevator_doublet.png").exists()
+    first = {p.name: p.read_bytes() for p in (tmp_path / "out").iterdir()}
+    charts = []                                                # the second chart is not drawn, only named
+    monkeypatch.setattr(plots, "strip_chart", lambda rec, nets, path, **kw: charts.append(Path(path)))
     assert main(["run", "--t-end", "5"]) == 0                  # a second run never overwrites the first
     assert (tmp_path / "out" / "arrow_elevator_doublet-1.csv").exists()
+    assert charts == [Path("out") / "arrow_elevator_doublet-1.png"]
+    assert {p: (tmp_path / "out" / p).read_bytes() for p in first} == first
 
 
 def test_trim_and_modes_commands(capsys):
