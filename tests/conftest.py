@@ -42,6 +42,13 @@ STATEFUL_RUN = dict(t_end=5.5, dt=5e-3, modes=[(2.0, "HOLD", ["I1"]), (2.6, "OP"
 
 
 @pytest.fixture(scope="session")
+def cg29():
+    """The report's card set, cards/cg29.yaml with its errata (loaded once: its YAML is slow to read)."""
+    from arrow_analog.cards import load_cards
+    return load_cards("cg29")
+
+
+@pytest.fixture(scope="session")
 def example():
     """example("oscillator") -> a loaded Machine of examples/oscillator.yaml (cached per session)."""
     cache = {}

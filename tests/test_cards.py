@@ -32,11 +32,6 @@ A0, RHO0, P0, GAMMA = 1116.0, 0.00238, 2116.0, 1.4
 
 
 @pytest.fixture(scope="module")
-def cg29():
-    return load_cards("cg29")
-
-
-@pytest.fixture(scope="module")
 def raw():
     return yaml.safe_load(DATA.read_text(encoding="utf-8"))
 

@@ -8,15 +8,9 @@ import numpy as np
 import pytest
 
 import arrow_analog
-from arrow_analog.cards import load_cards
 from arrow_analog.elements import loaded_fraction
 from arrow_analog.netlist import build_patch
 from arrow_analog.program import compile_patch
-
-
-@pytest.fixture(scope="module")
-def cg29():
-    return load_cards("cg29")
 
 
 @pytest.fixture(scope="module")
@@ -269,7 +263,7 @@ def test_every_card_reproduces_its_taps_and_is_linear_between(cg29):
     assert checked == sum(not c.blank for c in cg29.values()) > 80
 
 
-def test_card_2_at_mach_1_15_gives_the_report_lift_slope():
+def test_card_2_at_mach_1_15_gives_the_report_lift_slope(cg29):
     # card 2: input -2(α-α0) V, output -20 CL: 10 deg of α at M 1.15 gives CL = 10 * 3.28 / 57.3
     m = arrow_analog.load_string("""
 nets:
@@ -281,19 +275,19 @@ blocks:
   - {name: A, kind: input, signal: {constant: -20}, out: -2a}
   - {name: C2, kind: card, card: 2, servo: MS, exc: -2a, out: c2}
   - {name: CL, kind: summer, in: {c2: {R: 1.0}}, out: -20CL}
-""")
+""", cards=cg29)
     v = m.settle()
     assert -v["-20CL"] / -20 == pytest.approx(10 * 3.28 / 57.3, rel=1e-12)
 
 
-def test_card_loading_option():
+def test_card_loading_option(cg29):
     # card 2 at M 1.15 (46 V on a 40 V-per-Mach shaft), a 0.1 MΩ card into a 1 MΩ load: β = 10
     m = arrow_analog.load_string("""
 nets: {40M: {quantity: Mach number, unit: "1", scale: 40}}
 blocks:
   - {name: S, kind: servo, in: {+ref: 0.46}, out: 40M}
   - {name: C2, kind: card, card: 2, servo: S, exc: +ref, out: c2, r_pot: 0.1, load: 1.0}
-""")
+""", cards=cg29)
     a = 3.28 * 10 / 57.3
     assert m.settle()["c2"] == pytest.approx(100 * a / (1 + a * (1 - a) / 10), rel=1e-12)
 

@@ -139,14 +139,15 @@ def test_set_param_checks_the_range_and_fills_the_derived_slots(prog):
     assert prog.arrays.par[p0] == 0.3                             # the program's own vector is untouched
 
 
-def test_a_blank_card_or_missing_number_is_a_patch_error():
-    for n, why in ((11, "blank"), (200, "not in the card set")):
+def test_a_blank_card_or_missing_number_is_a_patch_error(cg29):
+    # cards=None: the patch's card set (cg29 by default) is loaded
+    for n, why, cards in ((11, "blank", None), (200, "not in the card set", cg29)):
         with pytest.raises(arrow_analog.PatchError, match=why):
             arrow_analog.load_string(f"""
 blocks:
   - {{name: S, kind: servo, in: {{+ref: 0.4}}, out: 40M}}
   - {{name: C, kind: card, card: {n}, servo: S, exc: +ref, out: f}}
-""")
+""", cards=cards)
 
 
 def test_card_problems_are_collected_with_their_lines():
