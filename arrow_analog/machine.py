@@ -28,14 +28,14 @@ from . import kernel
 from .methods import method as _method
 from .errors import LoopError, PatchError, Problem, SettingError
 from .netlist import Patch, load_patch, loads
-from .oracle import run as oracle_run
+from . import oracle
 from .program import Program, compile_patch
 from .recording import NetInfo, Overload, Recording
 
 #: steps per kernel call: a long run is made in chunks (bit-identical to one call), with progress between
 CHUNK_STEPS = {"numba": 20000, "oracle": 500}
-#: the engines that run a patch: the compiled kernel, and the same source run as plain Python
-ENGINES = {"numba": kernel.run, "oracle": oracle_run}
+#: the engines that run a patch (each module's ``run``): the compiled kernel, and the same source as plain Python
+ENGINES = {"numba": kernel, "oracle": oracle}
 
 
 class Machine:
@@ -129,7 +129,7 @@ class Machine:
                            np.zeros(max(prog.n_states, 0), dtype=np.int64), events=self._events(modes, dt),
                            record=[prog.net_index[n] for n in names], n_rows=n_steps // every + 1, every=every,
                            builtin=self._builtin())
-        step_fn = ENGINES[engine]
+        step_fn = ENGINES[engine].run
         chunk = max(1, min(n_steps, CHUNK_STEPS[engine]))
         started = time.perf_counter()
         show = progress

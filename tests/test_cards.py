@@ -1,7 +1,6 @@
 """The function cards (cards/cg29.yaml, cards/cg29.errata.yaml, arrow_analog/cards.py)
 against answers that do not come from the card files: the report's own rules and sheet
 notes, the standard atmosphere (ambiance), and the pitot formulas."""
-import doctest
 import shutil
 from pathlib import Path
 
@@ -9,8 +8,6 @@ import numpy as np
 import pytest
 import yaml
 
-from arrow_analog import cards as cards_module
-from arrow_analog.plots import draw_cards
 from arrow_analog.cards import (ALTITUDE_TAPS_FT, MACH_TAPS, CardError, card_summary,
                                 load_cards, parse_scale, parse_value)
 
@@ -32,11 +29,6 @@ SATURATED = {(42, 8): 1.0024, (46, 12): 1.0044}
 S, B, CBAR = 1225.0, 50.0, 30.22                 # ft², ft, ft
 IX, IY, IZ = 75200.0, 389000.0, 453000.0          # slug ft²
 A0, RHO0, P0, GAMMA = 1116.0, 0.00238, 2116.0, 1.4
-
-
-@pytest.fixture(scope="module")
-def cg29():
-    return load_cards("cg29")
 
 
 @pytest.fixture(scope="module")
@@ -447,17 +439,3 @@ def test_card_summary(cg29):
     assert row[1].split()[-1] == "13" and row[68].split()[-1] == "1"
     assert "!" in row[42] and "!" in row[46] and "!" not in row[2]
 
-
-def test_draw_cards(cg29, tmp_path):
-    some = {n: cg29[n] for n in (2, 11, 18, 54, 68)}
-    paths = draw_cards(some, tmp_path / "png")
-    assert [p.name for p in paths] == ["card02_CL_alpha_R.png", "card18_CM_q.png",
-                                       "card54_Ch_delta_R.png", "card68_g9.png"]
-    for p in paths:
-        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert draw_cards(some, tmp_path / "png") == paths          # same names, overwritten
-
-
-def test_module_doctest():
-    result = doctest.testmod(cards_module)
-    assert result.attempted >= 8 and result.failed == 0

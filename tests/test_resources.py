@@ -1,0 +1,38 @@
+"""The shipped data: found through importlib.resources, by folder and by name."""
+from pathlib import Path
+
+import pytest
+
+from arrow_analog.resources import FOLDERS, data_path, data_root, shipped
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_every_shipped_folder_is_there_with_its_files():
+    assert (data_path("cards") / "cg29.yaml").is_file() and (data_path("cards") / "cg29.errata.yaml").is_file()
+    assert len(list(data_path("patches", "arrow").glob("*.yaml"))) == 13
+    assert (data_path("examples") / "arrow_elevator_doublet.yaml").is_file()
+    assert {p.name for p in data_root().iterdir()} >= set(FOLDERS)
+
+
+def test_in_a_checkout_the_data_is_the_repositorys_own():
+    if (ROOT / "arrow_analog" / "data").exists():
+        pytest.skip("an installed wheel: its data is package data")
+    assert data_root() == ROOT
+
+
+@pytest.mark.parametrize("name, where", [("arrow", "patches/arrow"), ("oscillator", "examples/oscillator.yaml"),
+                                         ("oscillator.yaml", "examples/oscillator.yaml"),
+                                         ("arrow_rudder_doublet", "examples/arrow_rudder_doublet.yaml")])
+def test_a_shipped_example_or_patch_is_found_by_name(name, where):
+    assert shipped(name) == data_root() / where
+
+
+@pytest.mark.parametrize("name", ["", "nothing", "../cards/cg29", "examples/oscillator", ".hidden", "/etc/passwd"])
+def test_anything_else_is_not_shipped(name):
+    assert shipped(name) is None
+
+
+def test_only_the_shipped_folders_are_served():
+    with pytest.raises(ValueError, match="shipped data lives in cards, patches, examples"):
+        data_path("..", "secrets")
