@@ -210,9 +210,11 @@ def validate(g: nx.DiGraph) -> None:
 def evaluation_order(g: nx.DiGraph) -> list:
     """Blocks in the order they settle: names, and loops as ``("loop", body, tears)``.
 
-    Stateful blocks come first (their outputs are known from their state); a
-    loop's body is ordered with the edges out of its high-gain amplifiers cut,
-    and those amplifiers are the loop's tear variables.
+    Stateful blocks appear where the sort puts them, but their outputs are
+    known from their state (their out-edges are not in the algebraic graph),
+    so the compiler leaves them out of the patch program; a loop's body is
+    ordered with the edges out of its high-gain amplifiers cut, and those
+    amplifiers are the loop's tear variables.
     """
     h = algebraic_graph(g)
     cond = nx.condensation(h)

@@ -90,8 +90,12 @@ def _servo_command(a, i, v):
 
 @njit(cache=True, inline='always')
 def _interp(tx, ty, s, n, u):
-    """Piecewise-linear through (tx, ty)[s:s+n] at u, clamped; exact at the taps."""
-    if u <= tx[s]:
+    """Piecewise-linear through (tx, ty)[s:s+n] at u, clamped; exact at the taps.
+
+    At a repeated x (a jump) the later point holds from that x on, the first
+    point's x included (a step at t = 0 is the new value at t = 0).
+    """
+    if u < tx[s]:
         return ty[s]
     last = s + n - U1
     if u >= tx[last]:

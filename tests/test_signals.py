@@ -66,3 +66,14 @@ def test_every_shape_is_in_the_modules_table():
     import arrow_analog.signals as signals
     rows = [line.split()[0] for line in signals.__doc__.splitlines() if line and line[0].isalpha()]
     assert set(SHAPES) <= set(rows)
+
+
+@pytest.mark.parametrize("sig, at_zero", [({"step": {"t": 0, "v": 4.0, "v0": -1.0}}, 4.0),
+                                          ({"pulse": {"t": 0, "width": 0.5, "v": 3.0}}, 3.0),
+                                          ({"table": [[0, 1], [0, 2], [1, 2]]}, 2.0)])
+def test_a_jump_at_t_0_holds_from_t_0(sig, at_zero):
+    """A repeated time is a jump: the later point holds from that instant, t = 0 included."""
+    m = arrow_analog.load_string(f"blocks: [{{name: U, kind: input, signal: {sig}, out: u}}]")
+    assert m.settle()["u"] == at_zero
+    rec = m.run(1.0, dt=0.25, record=["u"])
+    assert rec.volts("u")[0] == at_zero == float(evaluate(sig, [0.0])[0])
