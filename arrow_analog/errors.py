@@ -7,17 +7,17 @@ Each is also the builtin error a Python caller would expect (``ValueError``
 for bad data, ``KeyError`` for an unknown name, ``RuntimeError`` for a loop
 that did not settle), so ``except ValueError`` keeps working.
 
-=====================  ==========================================  =====================
-error                  raised when                                 also a
-=====================  ==========================================  =====================
-:class:`PatchError`    a patch cannot be loaded or compiled        ``ValueError``
-:class:`SettingError`  a block, parameter, net or mode is unknown  ``KeyError``, ``ValueError``
-                       or a value is out of range
-:class:`LoopError`     a high-gain loop did not settle             ``RuntimeError``
-``CardError``          a card set cannot be read (:mod:`.cards`)   ``ValueError``
-``ScenarioError``      a scenario cannot be flown                  ``ValueError``
-``NoTrim``             no steady flight at a condition             ``ValueError``
-=====================  ==========================================  =====================
+=======================  ======================================================================  ============================
+error                    raised when                                                             also a
+=======================  ======================================================================  ============================
+:class:`PatchError`      a patch cannot be loaded or compiled                                    ``ValueError``
+:class:`SettingError`    a block, parameter, net or mode is unknown, or a value is out of range  ``KeyError``, ``ValueError``
+:class:`LoopError`       a high-gain loop did not settle                                         ``RuntimeError``
+:class:`NonFiniteError`  a net went NaN or infinite during a run                                 ``ArithmeticError``
+``CardError``            a card set cannot be read (:mod:`.cards`)                               ``ValueError``
+``ScenarioError``        a scenario cannot be flown                                              ``ValueError``
+``NoTrim``               no steady flight at a condition                                         ``ValueError``
+=======================  ======================================================================  ============================
 
 >>> issubclass(PatchError, AnalogError) and issubclass(SettingError, KeyError)
 True
@@ -66,4 +66,17 @@ class LoopError(AnalogError, RuntimeError):
     """A high-gain loop that did not settle (names its blocks and the time)."""
 
 
-__all__ = ["AnalogError", "Problem", "PatchError", "SettingError", "LoopError"]
+class NonFiniteError(AnalogError, ArithmeticError):
+    """A net went NaN or infinite: the run stopped there.
+
+    ``element`` is the block whose output went first (in settling order),
+    ``net`` its output, ``time`` the instant, and ``recording`` what was
+    recorded up to the step before.
+    """
+
+    def __init__(self, message, element=None, net=None, time=None, recording=None):
+        super().__init__(message)
+        self.element, self.net, self.time, self.recording = element, net, time, recording
+
+
+__all__ = ["AnalogError", "Problem", "PatchError", "SettingError", "LoopError", "NonFiniteError"]

@@ -29,7 +29,9 @@ recorder, overload latch, work space), and :func:`run` takes it and the
 steps to make.  It is called once per chunk of steps, so the tuple costs
 nothing per step.  Status codes returned by :func:`run`: ``OK``, ``HALTED``
 (first overload, when asked), ``LOOP_DIVERGED`` and ``LOOP_SINGULAR`` (the
-workspace's ``info[0]`` holds the loop).
+workspace's ``info[0]`` holds the loop), and ``NONFINITE`` (an amplifier's
+demand was NaN or infinite at a commit: ``info[0]`` holds the block, and the
+commit's nets are left in ``v`` for the machine to find where it began).
 """
 from __future__ import annotations
 
@@ -47,7 +49,7 @@ from .elements import (CARD, CARD_BETA, DEADZONE, DEADZONE_D, DIODE, DIODE_BIAS,
                        SERVO_ZETA, SUMMER)
 from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
 
-OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR = 0, 1, 2, 3
+OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR, NONFINITE = 0, 1, 2, 3, 4
 MU = MACHINE_UNIT
 LOOP_CHORD = 3        # chord iterations on a loop's last Jacobian before it is found afresh
 LOOP_FD = 1e-3        # V: finite-difference step for the loop Jacobian
@@ -521,6 +523,10 @@ def run(r, n0, n1, final, t0, dt, halt):
                 i = a.amps[q]
                 d = abs(dem[i])
                 if d > MU:
+                    if d == math.inf:
+                        ws[3][0] = i
+                        err[0] = t
+                        return NONFINITE, n
                     if ov_first[q] < 0.0:
                         ov_first[q] = t
                         fresh = True
@@ -529,6 +535,10 @@ def run(r, n0, n1, final, t0, dt, halt):
                     if d > ov_peak[q]:
                         ov_peak[q] = d
                     ov_steps[q] += 1
+                elif d != d:                     # NaN: inf - inf in a summer, inf x 0 in a multiplier
+                    ws[3][0] = i
+                    err[0] = t
+                    return NONFINITE, n
             if n % every == 0:
                 w = row[0]
                 if w < rec_t.shape[0]:

@@ -17,7 +17,9 @@ errors in the patch's own names); :mod:`arrow_analog.kernel` does the work.
 from __future__ import annotations
 
 import math
+import signal
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -26,14 +28,16 @@ import numpy as np
 from . import elements as E
 from . import kernel
 from .methods import method as _method
-from .errors import LoopError, PatchError, Problem, SettingError
+from .errors import LoopError, NonFiniteError, PatchError, Problem, SettingError
 from .netlist import Patch, load_patch, loads
 from . import oracle
 from .program import Program, compile_patch
-from .recording import NetInfo, Overload, Recording
+from .recording import NetInfo, Overload, Recording, Tape
 
 #: steps per kernel call: a long run is made in chunks (bit-identical to one call), with progress between
 CHUNK_STEPS = {"numba": 20000, "oracle": 500}
+#: a recording larger than this streams to a temporary file as it is made, instead of into memory
+STREAM_BYTES = 512 * 2**20
 #: the engines that run a patch (each module's ``run``): the compiled kernel, and the same source as plain Python
 ENGINES = {"numba": kernel, "oracle": oracle}
 
@@ -125,32 +129,40 @@ class Machine:
         x = prog.initial_state(par) if x0 is None else np.array(x0, dtype=float)
         if x.shape != (max(prog.n_states, 0),):
             raise SettingError(f"x0 has {x.shape} states, the patch has {prog.n_states}")
+        max_rows = n_steps // every + 1
+        chunk = max(1, min(n_steps, CHUNK_STEPS[engine]))
         r = kernel.prepare(a, tab, len(prog.net_names), x.copy(), prog.initial_state(par),
                            np.zeros(max(prog.n_states, 0), dtype=np.int64), events=self._events(modes, dt),
-                           record=[prog.net_index[n] for n in names], n_rows=n_steps // every + 1, every=every,
-                           builtin=self._builtin())
+                           record=[prog.net_index[n] for n in names], n_rows=min(max_rows, chunk // every + 2),
+                           every=every, builtin=self._builtin())
+        tape = Tape(len(names), max_rows, STREAM_BYTES)
         step_fn = ENGINES[engine].run
-        chunk = max(1, min(n_steps, CHUNK_STEPS[engine]))
         started = time.perf_counter()
         show = progress
-        n0, status = 0, kernel.OK
-        while True:
-            n1 = min(n0 + chunk, n_steps)
-            final = n1 == n_steps
-            status, n_at = step_fn(r, n0, n1, final, 0.0, dt, halt_on_overload)
-            if status != kernel.OK or final:
-                break
-            n0 = n1
-            elapsed = time.perf_counter() - started
-            if show is None and elapsed > 0.5 and elapsed * n_steps / n1 > 3.0:
-                show = True
-            if show:
-                _progress(n1, n_steps, elapsed)
+        n0, n1, status = 0, 0, kernel.OK
+        with _CtrlC() as ctrl_c:
+            while True:
+                n1 = min(n0 + chunk, n_steps)
+                final = n1 == n_steps
+                status, n_at = step_fn(r, n0, n1, final, 0.0, dt, halt_on_overload)
+                tape.take(r.recorder)
+                if status == kernel.OK and ctrl_c.pressed and not final:
+                    # commit step n1 as the last: the recording ends there, as a run to that time would
+                    status, n_at = step_fn(r, n1, n1, True, 0.0, dt, halt_on_overload)
+                    tape.take(r.recorder)
+                    break
+                if status != kernel.OK or final:
+                    break
+                n0 = n1
+                elapsed = time.perf_counter() - started
+                if show is None and elapsed > 0.5 and elapsed * n_steps / n1 > 3.0:
+                    show = True
+                if show:
+                    _progress(n1, n_steps, elapsed)
         if show:
             _progress(n_steps if status == kernel.OK else n_at, n_steps, time.perf_counter() - started, end=True)
         if status in (kernel.LOOP_DIVERGED, kernel.LOOP_SINGULAR):
             raise LoopError(self._loop_message(status, int(r.work.ws[3][0]), float(r.work.err[0])))
-        rows = int(r.recorder.row[0])
         latch = r.latch
         overloads = []
         for q in range(len(a.amps)):
@@ -161,10 +173,21 @@ class Machine:
         meta = {n: NetInfo(self.patch.nets[n].quantity, self.patch.nets[n].unit, self.patch.nets[n].scale)
                 for n in names}
         self.last_state = r.state.x.copy()
-        return Recording(t=r.recorder.t[:rows].copy(), data=r.recorder.data[:rows].copy(), nets=meta,
-                         overloads=overloads,
-                         status="completed" if status == kernel.OK else f"halted at first overload, t = {n_at * dt:g} s",
-                         dt=dt, method=tab.name)
+        if status == kernel.OK and ctrl_c.pressed and not final:
+            why = f"interrupted at t = {n1 * dt:g} s"
+        elif status == kernel.HALTED:
+            why = f"halted at first overload, t = {n_at * dt:g} s"
+        elif status == kernel.NONFINITE:
+            why = f"stopped at t = {float(r.work.err[0]):g} s: a net went NaN or infinite"
+        else:
+            why = "completed"
+        t_rec, data = tape.finish()
+        rec = Recording(t=t_rec, data=data, nets=meta, overloads=overloads, status=why, dt=dt, method=tab.name)
+        if status == kernel.NONFINITE:
+            raise self._nonfinite(r, rec)
+        if rec.interrupted:
+            raise RunInterrupted(why, rec)
+        return rec
 
     def settle(self, mode: str = "IC", x=None, t: float = 0.0, set: dict | None = None) -> dict:
         """Every net's voltage at one instant, nothing moving: the static check's reading.
@@ -189,6 +212,28 @@ class Machine:
         return {n: float(r.work.v[i]) for i, n in enumerate(prog.net_names)}
 
     # ------------------------------------------------------------------ helpers
+    def _nonfinite(self, r, rec):
+        """The error for a run stopped by a NaN or infinity: the first block, in settling order, whose output
+        (or, for an amplifier, its demand before the clip) went."""
+        prog, v, dem = self.program, r.work.v, r.work.dem
+        t = float(r.work.err[0])
+        first = prog.block_names[int(r.work.ws[3][0])]
+        for item in prog.order_names:
+            for name in (item[1] if isinstance(item, tuple) else [item]):
+                b = self.patch.blocks[name]
+                if (any(not math.isfinite(v[prog.net_index[net]]) for net in b.outs.values())
+                        or (b.kind.amplifier and not math.isfinite(dem[prog.block_index[name]]))):
+                    first = name
+                    break
+            else:
+                continue
+            break
+        b = self.patch.blocks[first]
+        net = b.outs.get("out", next(iter(b.outs.values())))
+        return NonFiniteError(f"{b.file}:{b.line}: {b.name}: its output {net!r} went NaN or infinite at t = {t:g} s "
+                              f"(the run stopped there; the recording holds what came before)",
+                              element=b.name, net=net, time=t, recording=rec)
+
     def _builtin(self):
         return [(self.program.net_index[net], volts) for net, volts in E.BUILTIN_NETS.items()]
 
@@ -222,6 +267,35 @@ class Machine:
         return f"{b.file}:{b.line}: loop {' -> '.join(body)} (high-gain {', '.join(tears)}) {why} at t = {t:g} s"
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a run: it stopped cleanly at the end of a chunk, and ``recording`` holds what was simulated."""
+
+    def __init__(self, message, recording):
+        super().__init__(message)
+        self.recording = recording
+
+
+class _CtrlC:
+    """While a run is made, the first Ctrl-C asks it to stop after the chunk in hand; a second stops it at once."""
+
+    def __enter__(self):
+        self.pressed = False
+        self._old = None
+        if threading.current_thread() is threading.main_thread():
+            self._old = signal.signal(signal.SIGINT, self._press)
+        return self
+
+    def _press(self, signum, frame):
+        if self.pressed:
+            raise KeyboardInterrupt
+        self.pressed = True
+
+    def __exit__(self, *exc):
+        if self._old is not None:
+            signal.signal(signal.SIGINT, self._old)
+        return False
+
+
 def _progress(n, total, elapsed, end=False):
     frac = n / total if total else 1.0
     bar = "#" * int(30 * frac)
@@ -242,4 +316,4 @@ def load_string(text: str, cards=None, filename: str = "<string>") -> Machine:
     return Machine(compile_patch(loads(text, filename), cards))
 
 
-__all__ = ["Machine", "load", "load_string", "LoopError", "PatchError", "Problem"]
+__all__ = ["Machine", "load", "load_string", "LoopError", "NonFiniteError", "PatchError", "Problem", "RunInterrupted"]

@@ -13,6 +13,7 @@ from __future__ import annotations
 import csv
 import os
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -62,6 +63,11 @@ class Recording:
 
     def __post_init__(self):
         self.nets = {n: NetInfo(*info) for n, info in self.nets.items()}
+
+    @property
+    def interrupted(self) -> bool:
+        """Whether the run was stopped by the operator (Ctrl-C) before its end."""
+        return self.status.startswith("interrupted")
 
     def _col(self, net: str) -> int:
         try:
@@ -141,7 +147,8 @@ class Recording:
         with open(path, "w", newline="", encoding="utf-8") as f:
             w = csv.writer(f)
             w.writerow(["t"] + list(self.nets))
-            w.writerow(["s"] + [f"V ({s:g} V/{u})" for _q, u, s in self.nets.values()])
+            first = "s" if self.status == "completed" else f"s ({self.status})"     # a run cut short says so
+            w.writerow([first] + [f"V ({s:g} V/{u})" for _q, u, s in self.nets.values()])
             for i in range(len(self.t)):
                 w.writerow([repr(float(self.t[i]))] + [repr(float(x)) for x in self.data[i]])
 
@@ -164,6 +171,53 @@ class Recording:
                    for o in z["overloads"]]
             return cls(t=z["t"], data=z["data"], nets=nets, overloads=ovs, status=str(z["status"]),
                        dt=float(z["dt"]), method=str(z["method"]))
+
+
+class Tape:
+    """The recorder's paper: rows taken from the kernel after each call, kept in memory or on disk.
+
+    A run is made in chunks; after each, :meth:`take` moves the rows the
+    kernel wrote into its small buffer onto the tape and empties the buffer.
+    A recording that would exceed ``stream_bytes`` streams to a temporary
+    file instead of memory, so a long run never allocates every row up front.
+    """
+
+    def __init__(self, n_cols: int, max_rows: int, stream_bytes: int):
+        self.n_cols = n_cols
+        self.rows = 0
+        self._t, self._data = [], []
+        self._file = None
+        if max_rows * (n_cols + 1) * 8 > stream_bytes:
+            self._file = tempfile.NamedTemporaryFile(prefix="arrow_analog-", suffix=".rec", delete=False)
+
+    def take(self, recorder) -> None:
+        """Move the kernel's buffered rows (``recorder.t``/``data`` up to ``row[0]``) onto the tape."""
+        n = int(recorder.row[0])
+        if n == 0:
+            return
+        block = np.column_stack([recorder.t[:n], recorder.data[:n]])
+        if self._file is not None:
+            self._file.write(np.ascontiguousarray(block).tobytes())
+        else:
+            self._t.append(block[:, 0].copy())
+            self._data.append(block[:, 1:].copy())
+        self.rows += n
+        recorder.row[0] = 0
+
+    def finish(self):
+        """(t, data): in memory, or memory-mapped from the tape's file (removed once mapped)."""
+        if self._file is None:
+            if not self._t:
+                return np.zeros(0), np.zeros((0, self.n_cols))
+            return np.concatenate(self._t), np.concatenate(self._data)
+        self._file.close()
+        try:
+            if self.rows == 0:
+                return np.zeros(0), np.zeros((0, self.n_cols))
+            block = np.memmap(self._file.name, dtype=np.float64, mode="r", shape=(self.rows, self.n_cols + 1))
+            return block[:, 0], block[:, 1:]
+        finally:
+            os.unlink(self._file.name)
 
 
 def free_name(path) -> Path:

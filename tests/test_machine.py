@@ -3,6 +3,8 @@ import numpy as np
 import pytest
 
 import arrow_analog
+import arrow_analog.errors
+from arrow_analog import machine
 
 
 def test_modes_ic_op_hold_at_set_times(example):
@@ -143,3 +145,62 @@ def test_names_of_the_machine(example):
     assert m.net("-3x").scale == -3 and {"x", "u", "-3x", "+ref", "-ref", "gnd"} == set(m.nets)
     with pytest.raises(KeyError, match="no net 'y' in the patch"):
         m.net("y")
+
+
+# --------------------------------------------------------------------------- NaN, Ctrl-C, long recordings
+NAN_PATCH = """
+blocks:
+  - {name: U, kind: input, signal: {step: {t: 0.5, v: 1.0e+308}}, out: u}
+  - {name: M1, kind: multiplier, x: u, y: u, out: uu}
+  - {name: A1, kind: summer, in: {uu: 1, u: 1}, out: s}
+  - {name: P1, kind: pot, in: u, k: 0.5, out: pu}
+  - {name: A2, kind: summer, in: {pu: 1.0e+308, u: -1.0e+308}, out: d}
+  - {name: I1, kind: integrator, in: {+ref: 0.01}, out: x}
+"""
+
+
+def test_a_nan_stops_the_run_and_names_the_element_the_net_and_the_time():
+    m = arrow_analog.load_string(NAN_PATCH)
+    with pytest.raises(arrow_analog.errors.NonFiniteError) as e:
+        m.run(1.0, dt=1e-2)
+    err = e.value
+    # u = 1e308 from t = 0.5: A2's pu x 1e308 + u x -1e308 is inf - inf, NaN, and M1's u u / 100 is
+    # infinite (clipped, but its demand is inf); A2 settles first, so it is the one named
+    assert m.program.order_names.index("A2") < m.program.order_names.index("M1")
+    assert (err.element, err.net) == ("A2", "d")
+    assert err.time == pytest.approx(0.5)
+    assert isinstance(err, ArithmeticError) and "went NaN or infinite at t = 0.5 s" in str(err)
+    rec = err.recording                                           # what came before is kept
+    assert rec.t[-1] == pytest.approx(0.49) and np.all(np.isfinite(rec.data))
+    assert rec.volts("x")[-1] == pytest.approx(-0.49)
+
+
+def test_a_recording_larger_than_the_stream_limit_goes_through_a_file(monkeypatch, example):
+    m = example("oscillator")
+    whole = m.run(3.0, dt=1e-3)
+    monkeypatch.setattr(machine, "STREAM_BYTES", 1000)
+    monkeypatch.setitem(machine.CHUNK_STEPS, "numba", 700)
+    streamed = m.run(3.0, dt=1e-3)
+    assert isinstance(streamed.data, np.memmap)
+    assert np.array_equal(streamed.t, whole.t) and np.array_equal(streamed.data, whole.data)
+
+
+def test_ctrl_c_ends_the_run_cleanly_with_what_was_simulated(monkeypatch, example):
+    import signal
+    m = example("oscillator")
+    real, calls = machine.kernel.run, []
+
+    def press_ctrl_c_during_the_second_chunk(*args):
+        calls.append(args[1])
+        if len(calls) == 2:
+            signal.raise_signal(signal.SIGINT)             # as a user would, while the kernel works
+        return real(*args)
+    monkeypatch.setattr(machine.kernel, "run", press_ctrl_c_during_the_second_chunk)
+    monkeypatch.setitem(machine.CHUNK_STEPS, "numba", 1000)
+    with pytest.raises(machine.RunInterrupted) as e:
+        m.run(10.0, dt=1e-3)
+    rec = e.value.recording
+    assert rec.interrupted and rec.status == "interrupted at t = 2 s"
+    assert len(rec.t) == 2001 and rec.t[-1] == pytest.approx(2.0)
+    np.testing.assert_allclose(rec.volts("x"), 80 * np.cos(2 * rec.t), atol=1e-6)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler         # put back

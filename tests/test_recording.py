@@ -48,7 +48,8 @@ def test_csv_has_a_header_a_units_row_and_exact_values(rec, tmp_path):
     path = rec.save(tmp_path / "r.csv")
     rows = list(csv.reader(io.StringIO(path.read_text(encoding="utf-8"))))
     assert rows[0] == ["t", "40M", "-h/800", "x"]
-    assert rows[1] == ["s", "V (40 V/1)", "V (-0.00125 V/ft)", "V (1 V/V)"]
+    assert rows[1] == [f"s ({rec.status})", "V (40 V/1)", "V (-0.00125 V/ft)", "V (1 V/V)"]   # cut short: says so
+    assert rec.status.startswith("halted")
     values = np.array(rows[2:], dtype=float)
     assert np.array_equal(values[:, 0], rec.t) and np.array_equal(values[:, 1:], rec.data)   # repr: no digits lost
 
