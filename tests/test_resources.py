@@ -3,6 +3,8 @@ from pathlib import Path
 
 import pytest
 
+import arrow_analog
+
 from arrow_analog.resources import FOLDERS, data_path, data_root, shipped
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -15,10 +17,12 @@ def test_every_shipped_folder_is_there_with_its_files():
     assert {p.name for p in data_root().iterdir()} >= set(FOLDERS)
 
 
-def test_in_a_checkout_the_data_is_the_repositorys_own():
-    if (ROOT / "arrow_analog" / "data").exists():
-        pytest.skip("an installed wheel: its data is package data")
-    assert data_root() == ROOT
+def test_the_data_is_the_packages_own_or_in_a_checkout_the_repositorys():
+    package = Path(arrow_analog.__file__).resolve().parent
+    if (package / "data").is_dir():                       # an installed wheel: package data
+        assert data_root() == package / "data"
+    else:                                                 # a source checkout (editable install)
+        assert package.parent == ROOT and data_root() == ROOT
 
 
 @pytest.mark.parametrize("name, where", [("arrow", "patches/arrow"), ("oscillator", "examples/oscillator.yaml"),
