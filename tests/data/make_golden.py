@@ -44,6 +44,16 @@ def recording_digest(rec) -> dict:
             "final": [float(x) for x in rec.data[-1]], "overloads": [list(o) for o in ov]}
 
 
+def environment() -> dict:
+    """The versions that decide the last bits: a fingerprint is bit-exact only where they are the same."""
+    import platform
+
+    import numba
+    import scipy
+    return {"python": platform.python_version(), "numpy": np.__version__, "numba": numba.__version__,
+            "scipy": scipy.__version__, "machine": platform.machine()}
+
+
 def compute() -> dict:
     import arrow_analog
     out = {}
@@ -70,5 +80,6 @@ def compute() -> dict:
 if __name__ == "__main__":
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     cases = compute()
-    (HERE / "golden.json").write_text(json.dumps({"commit": commit, "cases": cases}, indent=1) + "\n")
+    (HERE / "golden.json").write_text(json.dumps({"commit": commit, "environment": environment(), "cases": cases},
+                                                 indent=1) + "\n")
     print(f"{len(cases)} cases fingerprinted at {commit}", file=sys.stderr)
