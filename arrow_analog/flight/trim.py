@@ -1,11 +1,18 @@
 """Trim: steady, wings-level flight at a Mach number and altitude.
 
 Unknowns α, elevator, power lever and θ; conditions V' = α' = q' = h' = 0
-with q = 0.  Where no trim exists, :class:`NoTrim` says why: not enough
+with q = 0.  Where no trim exists, :class:`NoTrim` says why: a condition
+outside the cards' tables (:data:`MACH_RANGE`, :data:`ALT_RANGE`), not enough
 thrust even in full afterburner, or an α beyond what the machine can hold.
+
+>>> print(condition_problem(0.0, 30000))
+M 0 is outside the trim's range 0 < M ≤ 2.5: level flight needs airspeed, and the cards' tables run from M 0 to 2.5
+>>> print(condition_problem(0.9, -1000))
+-1,000 ft is outside the cards' range: altitude 0 to 80,000 ft
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,6 +22,50 @@ from . import aircraft as ac
 from .reference import Controls, Reference
 
 ALPHA_MAX = 25.0       # deg: beyond it the cards (linear in α) are no longer the aircraft
+#: Mach and altitude (ft) as far as the cards' tables go (cg29: every Mach card 0-2.5, every altitude card
+#: 0-80,000 ft); beyond them a card holds its end value, which is not the aircraft.  Level flight needs
+#: M > 0: at M 0 there is no lift and no airspeed to divide by.
+MACH_RANGE = (0.0, 2.5)
+ALT_RANGE = (0.0, 80000.0)
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def mach_problem(mach) -> str | None:
+    """What is wrong with a trim's Mach number (outside ``0 < M ≤ 2.5``), or None."""
+    lo, hi = MACH_RANGE
+    if not _is_number(mach):
+        return f"Mach must be a finite number, not {mach!r}"
+    if mach <= lo:
+        return (f"M {mach:g} is outside the trim's range {lo:g} < M ≤ {hi:g}: level flight needs airspeed, "
+                f"and the cards' tables run from M {lo:g} to {hi:g}")
+    if mach > hi:
+        return f"M {mach:g} is outside the trim's range {lo:g} < M ≤ {hi:g}: the cards' tables end at M {hi:g}"
+    return None
+
+
+def alt_problem(h) -> str | None:
+    """What is wrong with an altitude in feet (outside the cards' 0 to 80,000 ft), or None."""
+    lo, hi = ALT_RANGE
+    if not _is_number(h):
+        return f"altitude must be a finite number of feet, not {h!r}"
+    if not lo <= h <= hi:
+        return f"{h:,.0f} ft is outside the cards' range: altitude {lo:,.0f} to {hi:,.0f} ft"
+    return None
+
+
+def condition_problem(mach, h) -> str | None:
+    """What is wrong with a trim condition (Mach, feet), or None: both must lie on the cards' tables."""
+    return mach_problem(mach) or alt_problem(h)
+
+
+def check_condition(mach, h) -> None:
+    """Raise :class:`NoTrim` for a condition off the cards' tables (:func:`condition_problem`)."""
+    problem = condition_problem(mach, h)
+    if problem:
+        raise NoTrim(f"no level-flight trim: {problem}")
 
 
 class NoTrim(AnalogError, ValueError):
@@ -62,9 +113,11 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
     """Trim the reference aircraft for level flight at ``mach`` and ``h`` ft.
 
     ``guess`` is (α, δe, thrust in 1000 lb, θ) to start from (a neighbouring trim).
+    A condition off the cards' tables (:func:`condition_problem`) is a :class:`NoTrim`.
     """
     from scipy.optimize import fsolve
 
+    check_condition(mach, h)
     ref = ref or Reference()
     inv_a, _, _ = ref.atmosphere(h)
     V = mach / inv_a

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from arrow_analog.flight import aircraft as ac
-from arrow_analog.flight.trim import NoTrim, trim
+from arrow_analog.flight.trim import ALT_RANGE, MACH_RANGE, NoTrim, condition_problem, trim
 
 
 def test_trim_m09_30000ft_is_the_reports_sanity_check(ref, trim_09):
@@ -20,3 +20,29 @@ def test_trim_m09_30000ft_is_the_reports_sanity_check(ref, trim_09):
 def test_no_trim_says_why(ref):
     with pytest.raises(NoTrim, match="thrust"):
         trim(2.4, 75000, ref)
+
+
+# --------------------------------------------------------------------------- conditions off the cards (issue #12)
+@pytest.mark.parametrize("mach, h, says", [
+    (0.0, 30000, "M 0 is outside the trim's range 0 < M ≤ 2.5: level flight needs airspeed"),
+    (-0.9, 30000, "M -0.9 is outside the trim's range 0 < M ≤ 2.5"),
+    (2.6, 30000, "the cards' tables end at M 2.5"),
+    (float("nan"), 30000, "Mach must be a finite number, not nan"),
+    (True, 30000, "Mach must be a finite number, not True"),
+    (0.9, -1000, "-1,000 ft is outside the cards' range: altitude 0 to 80,000 ft"),
+    (0.9, 80001, "80,001 ft is outside the cards' range"),
+    (0.9, float("inf"), "altitude must be a finite number of feet, not inf"),
+])
+def test_a_condition_off_the_cards_is_no_trim_and_says_the_range(ref, mach, h, says):
+    with pytest.raises(NoTrim, match="^no level-flight trim: ") as info:
+        trim(mach, h, ref)
+    assert says in str(info.value) and info.value.thrust is None
+
+
+def test_the_ranges_are_the_cards_tables_and_their_ends_are_inside(ref):
+    # every card of cg29 runs over Mach 0-2.5 or over 0-80,000 ft: the trim's ranges are those
+    ends = {(c.taps[0], c.taps[-1]) for c in ref.cards.values() if not c.blank}
+    assert ends == {(MACH_RANGE[0], MACH_RANGE[1]), (ALT_RANGE[0], ALT_RANGE[1])}
+    for mach, h in ((2.5, 0.0), (1e-6, 80000.0), (0.9, 0)):
+        assert condition_problem(mach, h) is None
+    assert trim(0.9, 0, ref).h == 0                         # sea level itself trims
