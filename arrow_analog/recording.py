@@ -20,7 +20,11 @@ from typing import NamedTuple
 import numpy as np
 
 from .elements import MACHINE_UNIT
+from .errors import SettingError
 from .plots import strip_chart_figure
+
+#: the suffixes :meth:`Recording.save` writes, and how (no suffix: NPZ, as it always was)
+SAVE_FORMATS = {".csv": "to_csv", ".npz": "to_npz", "": "to_npz"}
 
 
 class NetInfo(NamedTuple):
@@ -120,16 +124,24 @@ class Recording:
 
     # ------------------------------------------------------------------ files
     def save(self, path, overwrite: bool = False) -> Path:
-        """Write CSV (``.csv``) or NPZ (anything else); refuses to overwrite unless asked."""
+        """Write CSV (``.csv``) or NPZ (``.npz``, or no suffix); refuses to overwrite unless asked.
+
+        Another suffix is refused (:class:`~arrow_analog.errors.SettingError`),
+        and so is a path that exists but is not a regular file (a folder, a
+        device such as ``/dev/full``): the file is written beside it and renamed
+        over it, which must never replace a folder or a device.
+        """
         path = Path(path)
+        suffix = path.suffix.lower()
+        if suffix not in SAVE_FORMATS:
+            raise SettingError(f"{path}: unknown suffix {path.suffix!r}: a recording is .csv or .npz")
+        if path.exists() and not path.is_file():
+            raise SettingError(f"{path}: not a regular file (a folder or a device); not overwritten")
         if path.exists() and not overwrite:
             raise FileExistsError(f"{path} exists; not overwritten")
         tmp = path.with_name(f".{path.name}.part")       # whole or not at all: renamed only when written
         try:
-            if path.suffix.lower() == ".csv":
-                self.to_csv(tmp)
-            else:
-                self.to_npz(tmp)
+            getattr(self, SAVE_FORMATS[suffix])(tmp)
             os.replace(tmp, path)
         finally:
             if tmp.exists():
@@ -180,11 +192,18 @@ def free_name(path) -> Path:
 
 
 def may_write(path, force: bool = False) -> bool:
-    """Whether to write ``path``: yes if new or forced; if it exists, ask on a terminal, else no."""
+    """Whether to write ``path``: yes if new or forced; if it exists, ask on a terminal, else no.
+
+    An end of input at the question (Ctrl-D) is a no.
+    """
     path = Path(path)
     if force or not path.exists():
         return True
     if sys.stdin is not None and sys.stdin.isatty() and os.environ.get("CI") is None:
-        answer = input(f"{path} exists. Overwrite? [y/N] ")
+        try:
+            answer = input(f"{path} exists. Overwrite? [y/N] ")
+        except EOFError:                   # Ctrl-D, or the input ran out: no
+            print()
+            return False
         return answer.strip().lower() in ("y", "yes")
     return False
