@@ -12,11 +12,28 @@ A scenario file::
       pla: {step: {t: 5, v: 0.1}}                      # power lever
     t_end: 30
     dt: 0.001
+    every: 1                                           # record every n-th step
     record: [2a, 2q, 2th, -V/50, h/800, 10nz]          # nets (default: the states and n_z)
 
 Input shapes are those of the ``input`` element (step, ramp, pulse, doublet,
-sine, table, constant).  Files are read with ``yaml.safe_load``; nothing in
-them is executed.
+sine, table, constant).  Files are read with the patch loader's line-numbered
+SafeLoader (:class:`~arrow_analog.netlist.LinedSafeLoader`): nothing in them
+is executed, and a key given twice is refused.
+
+Two checks, each listing every problem it finds as ``file:line: key: message``
+in one :class:`ScenarioError`:
+
+* :func:`load_scenario`, the file alone: its keys (an unknown one gets a
+  did-you-mean), their types (``true`` is not a number; ``1e-3``, which YAML
+  1.1 reads as text, is the number it looks like), the trim condition on the
+  cards' tables (0 < M ≤ 2.5, 0 to 80,000 ft), the explicit states'
+  physical ranges, the run's length, step and recording size;
+* :func:`set_up` (and so :func:`fly`), against the patch and the trim, before
+  anything runs: the recorded nets exist, each control's deflection (trim plus
+  input) stays within its travel on the patch (the machine unit over its net's
+  scale: ±50° on the Arrow's 2 V/deg surfaces; the power lever 0 to 2), each
+  explicit state fits its integrator's ±100 V, and the run again, with any
+  command-line overrides (which the messages then name).
 
 The inputs are an overlay on the patch's control inputs, found by their
 nets' quantities (:func:`~arrow_analog.flight.arrow.control_inputs`): the
@@ -24,30 +41,61 @@ loaded patch is not edited.
 """
 from __future__ import annotations
 
+import difflib
+import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
-from ..errors import AnalogError
+from ..elements import BUILTIN_NETS, MACHINE_UNIT
+from ..errors import AnalogError, PatchError, Problem
 from ..machine import Machine
-from ..netlist import Patch, load_patch
+from ..netlist import Patch, _parse_yaml, load_patch
 from ..program import compile_patch
-from ..signals import signal_problem
-from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings
+from ..signals import signal_points, signal_problem, sine_parameters
+from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings, state_integrators
 from .reference import CONTROLS, STATE, Reference
-from .trim import trim
+from .trim import MACH_RANGE, alt_problem, mach_problem, trim
 
-_KEYS = {"scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "record", "every"}
+_KEYS = ("scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "every", "record")
+#: the largest recording a run may allocate, bytes (times and every recorded net, 8 bytes a value); the
+#: machine copies the rows it hands back, so a run at the limit holds twice this for a moment
+RECORDING_LIMIT = 2**30
+#: the most steps a run may take: beyond 2**53 a step count is no longer exact in a double
+MAX_STEPS = 2**53
+#: the power lever's travel: 0 idle, 1 military, 2 full afterburner
+PLA_RANGE = (0.0, 2.0)
+#: the command line's options that override a scenario's keys, and where ``origins`` says they came from
+OPTIONS = {"t_end": "--t-end", "dt": "--dt", "every": "--every", "record": "--nets"}
+COMMAND_LINE = "command line"
+#: what each control is, for the messages
+_CONTROL_NAMES = {"de": "the elevator", "da": "the aileron", "dr": "the rudder", "pla": "the power lever"}
+_STATE_UNITS = {"V": "ft/s", "alpha": "deg", "beta": "deg", "p": "deg/s", "q": "deg/s", "r": "deg/s",
+                "phi": "deg", "theta": "deg", "psi": "deg", "h": "ft"}
+#: a number in exponent form (``1e-3``, ``5e1``, ``1.0e9``): text to YAML 1.1, which wants a dot and a
+#: signed exponent, but a number to everyone else (and to YAML 1.2)
+_EXPONENT = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE][-+]?\d+")
 
 
 class ScenarioError(AnalogError, ValueError):
-    """A scenario file that cannot be flown; the message names the file and the key."""
+    """A scenario that cannot be flown; ``problems`` lists every one found (file, line, key, message)."""
+
+    def __init__(self, problems):
+        if isinstance(problems, (str, Problem)):
+            problems = [problems]
+        self.problems = list(problems)
+        super().__init__("\n".join(str(p) for p in self.problems))
 
 
 @dataclass
 class Scenario:
-    """What to fly: the patch, the trim condition (Mach, ft), explicit ics, the pilot's inputs, the run."""
+    """What to fly: the patch, the trim condition (Mach, ft), explicit ics, the pilot's inputs, the run.
+
+    ``origins`` maps a key (``"t_end"``, ``"inputs: de"``, ...) to where it was
+    given, ``(file, line, name)``, for the messages of :func:`set_up`; a
+    caller that overrides a value says so there (the command line puts
+    ``(COMMAND_LINE, None, "--t-end")``).
+    """
 
     name: str
     patch: Path
@@ -60,70 +108,425 @@ class Scenario:
     every: int = 1
     record: list = field(default_factory=lambda: list(DEFAULT_RECORD))
     file: str = "<scenario>"
+    origins: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def at(self, key: str) -> tuple:
+        """(file, line, name) where ``key`` was given: the file's line, or the option that overrode it."""
+        return self.origins.get(key, (self.file, None, key))
 
 
 def is_scenario(path) -> bool:
-    """Whether a YAML file is a scenario (it has a top-level ``scenario`` key)."""
+    """Whether a YAML file is a scenario (it has a top-level ``scenario`` key).
+
+    A line that starts ``scenario:`` is enough, so that a scenario too broken
+    to parse is still reported as a scenario.
+    """
     p = Path(path)
     if not p.is_file():
         return False
     try:
-        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, OSError, UnicodeDecodeError):
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return False
+    if re.search(r"^[\"']?scenario[\"']?[ \t]*:", text, re.M):
+        return True
+    if "scenario" not in text:
+        return False
+    try:
+        doc = _parse_yaml(text, str(p))
+    except PatchError:
         return False
     return isinstance(doc, dict) and "scenario" in doc
 
 
+# --------------------------------------------------------------------------- the file's own check
+def _suggest(word, choices) -> str:
+    """``; did you mean 'x'?`` for the closest choice (or one the word starts with), or nothing."""
+    word = str(word)
+    close = difflib.get_close_matches(word, list(choices), n=1)
+    if not close:
+        close = [c for c in choices if len(c) > 1 and (word.lower().startswith(c.lower())
+                                                       or c.lower().startswith(word.lower()))][:1]
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+def _shown(value) -> str:
+    """A value as the file wrote it, for a message."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if value is None:
+        return "nothing"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return repr(value) if isinstance(value, str) else f"{value!r}"
+
+
+def as_number(value):
+    """A YAML value as the number it stands for, or the value unchanged.
+
+    ``1e-3``, ``5e1`` and ``1.0e9`` are text to YAML 1.1 (its floats need a
+    dot and a signed exponent) but numbers to their writer: they are read as
+    numbers here.  Booleans stay booleans: ``true`` is no number.
+
+    >>> as_number("1e-3"), as_number("1.0e9"), as_number("0.9"), as_number(True)
+    (0.001, 1000000000.0, '0.9', True)
+    """
+    if isinstance(value, str) and _EXPONENT.fullmatch(value.strip()):
+        return float(value)
+    return value
+
+
+def _numbers(spec):
+    """A signal spec with its exponent-form texts read as numbers (:func:`as_number`)."""
+    if isinstance(spec, dict):
+        return {k: _numbers(v) for k, v in spec.items()}
+    if isinstance(spec, list):
+        return [_numbers(v) for v in spec]
+    return as_number(spec)
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def run_problems(t_end, dt, every, n_nets: int, names=None) -> list[tuple[str, str]]:
+    """What is wrong with a run's length, step, recording interval and size: ``[(key, message)]``.
+
+    ``n_nets`` is how many nets are recorded; ``names`` maps the keys
+    (``t_end``, ``dt``, ``every``, ``record``) to what the messages call them
+    (``--t-end`` on the command line).  The recording must fit in
+    :data:`RECORDING_LIMIT` bytes, and the run in :data:`MAX_STEPS` steps.
+
+    >>> run_problems(30.0, 1e-3, 40000, 6)
+    [('every', "40000 is more than the run's 30,000 steps: record every n-th step, n from 1 to 30,000")]
+    """
+    name = {"t_end": "t_end", "dt": "dt", "every": "every", "record": "record", **(names or {})}
+    # a name given as None is no remedy here (a plain patch records every net: no fewer nets to name)
+    out = []
+    if not (_is_number(t_end) and math.isfinite(t_end) and t_end >= 0):
+        out.append(("t_end", f"a finite number of seconds ≥ 0, not {_shown(t_end)}"))
+    if not (_is_number(dt) and math.isfinite(dt) and dt > 0):
+        out.append(("dt", f"a finite number of seconds > 0, not {_shown(dt)}"))
+    if not (_is_number(every) and math.isfinite(every) and every == int(every) and every >= 1):
+        out.append(("every", f"a whole number ≥ 1, not {_shown(every)}"))
+    if out:
+        return out
+    steps = t_end / dt
+    if steps > MAX_STEPS:
+        return [("t_end", f"{t_end:g} s at dt = {dt:g} s is {steps:.3g} steps, more than the {MAX_STEPS:.3g} "
+                          f"a run can count: a shorter {name['t_end']} or a longer {name['dt']}")]
+    n_steps = int(round(steps))
+    if abs(n_steps * dt - t_end) > 1e-9 * max(1.0, t_end):
+        return [("t_end", f"{t_end:g} s is not a whole number of steps of {dt:g} s")]
+    every = int(every)
+    if every > max(n_steps, 1):
+        out.append(("every", f"{every} is more than the run's {n_steps:,} steps: record every n-th step, "
+                             f"n from 1 to {max(n_steps, 1):,}"))
+        return out
+    rows = n_steps // every + 1
+    size = rows * (n_nets + 1) * 8
+    if size > RECORDING_LIMIT:
+        # the least n with n_steps // n + 1 rows within the limit (none, if not even two rows fit)
+        most = RECORDING_LIMIT // ((n_nets + 1) * 8) - 1
+        less = [f"every n-th step with n ≥ {n_steps // (most + 1) + 1:,} ({name['every']})"] if most >= 1 else []
+        if name["record"]:
+            less.append(f"fewer nets ({name['record']})")
+        less.append(f"a shorter run ({name['t_end']})")
+        out.append(("t_end", f"the recording would take {size / 2**30:,.3g} GiB ({rows:,} rows of "
+                             f"{n_nets} net{'s' if n_nets != 1 else ''} and t), more than the "
+                             f"{RECORDING_LIMIT / 2**30:g} GiB a run may record: record less, "
+                             + ", ".join(less[:-1]) + f" or {less[-1]}"))
+    return out
+
+
+class _Reader:
+    """The problems of one scenario file, each at its key's line."""
+
+    def __init__(self, file: str):
+        self.file = file
+        self.problems: list[Problem] = []
+        self.origins: dict = {}
+
+    def add(self, line, key, message):
+        self.problems.append(Problem(self.file, line, key, message))
+
+    def note(self, key, line):
+        self.origins[key] = (self.file, line, key)
+
+    def number(self, mapping, key, label, what, check=None):
+        """``mapping[key]`` as a finite float (None, with a problem noted, if it is not one)."""
+        line = _line(mapping, key)
+        value = as_number(mapping[key])
+        if not _is_number(value):
+            self.add(line, label, f"{what}, not {_shown(value)}")
+            return None
+        if not math.isfinite(value):
+            self.add(line, label, f"{what}, not {_shown(value)}: it must be finite")
+            return None
+        problem = check(value) if check else None
+        if problem:
+            self.add(line, label, problem)
+            return None
+        return float(value)
+
+    def mapping(self, doc, key, what):
+        """``doc[key]`` if a mapping (absent or empty: {}), else None with a problem."""
+        value = doc.get(key)
+        if value is None:
+            return {}
+        if not isinstance(value, dict):
+            self.add(_line(doc, key), key, f"{what}, not {_shown(value)}")
+            return None
+        return value
+
+    def keys(self, mapping, allowed, label, what):
+        """Note every key of ``mapping`` outside ``allowed``; return the known ones."""
+        known = []
+        for k in mapping:
+            if k in allowed:
+                known.append(k)
+            else:
+                self.add(_line(mapping, k), label, f"unknown {what} {k!r} ({what}s: {', '.join(allowed)})"
+                                                   f"{_suggest(k, allowed)}")
+        return known
+
+
+def _line(mapping, key=None):
+    lines = getattr(mapping, "key_lines", {})
+    return lines.get(key) if key is not None and key in lines else getattr(mapping, "line", None)
+
+
 def load_scenario(path) -> Scenario:
+    """Read a scenario file and check it: every problem found, at once, in one :class:`ScenarioError`.
+
+    What the file alone can say is checked here; what needs the patch and
+    the trim (the recorded nets, the controls' travel, the states' volts) is
+    checked by :func:`set_up` before anything runs.
+    """
     path = Path(path)
     where = str(path)
     try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as e:
-        raise ScenarioError(f"{where}: cannot read: {e}") from None
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        line = f":{mark.line + 1}" if mark else ""
-        raise ScenarioError(f"{where}{line}: YAML: {getattr(e, 'problem', e)}") from None
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScenarioError(Problem(where, None, None, f"cannot read: {e}")) from None
+    try:
+        doc = _parse_yaml(text, where)
+    except PatchError as e:
+        raise ScenarioError(e.problems) from None
     if not isinstance(doc, dict):
-        raise ScenarioError(f"{where}: a scenario is a mapping (scenario, patch, trim, inputs, t_end)")
-    extra = set(doc) - _KEYS
-    if extra:
-        raise ScenarioError(f"{where}: unknown key {sorted(extra)[0]!r} (keys: {', '.join(sorted(_KEYS))})")
-    condition = doc.get("trim") or {}
-    if not isinstance(condition, dict) or set(condition) - {"mach", "alt"} or not all(
-            isinstance(condition.get(k), (int, float)) for k in ("mach", "alt")):
-        raise ScenarioError(f"{where}: trim: give {{mach: M, alt: FT}}")
-    ics = doc.get("ics") or {}
-    if not isinstance(ics, dict):
-        raise ScenarioError(f"{where}: ics: a mapping of state: value ({', '.join(STATE)})")
-    for name, value in ics.items():
-        if name not in STATE:
-            raise ScenarioError(f"{where}: ics: unknown state {name!r} (states: {', '.join(STATE)})")
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ScenarioError(f"{where}: ics: {name}: a number, not {value!r}")
-    inputs = doc.get("inputs") or {}
-    if not isinstance(inputs, dict):
-        raise ScenarioError(f"{where}: inputs: a mapping of control: signal")
-    for name, sig in inputs.items():
-        if name not in CONTROLS:
-            raise ScenarioError(f"{where}: inputs: unknown control {name!r} (controls: {', '.join(CONTROLS)})")
+        raise ScenarioError(Problem(where, _line(doc), None,
+                                    "a scenario is a mapping of " + ", ".join(_KEYS) + f", not {_shown(doc)}"))
+    r = _Reader(where)
+    r.keys(doc, _KEYS, None, "key")
+    for key in doc:
+        if key in _KEYS:
+            r.note(key, _line(doc, key))
+
+    name = doc.get("scenario", path.stem)
+    if isinstance(name, bool) or not isinstance(name, (str, int, float)) or not str(name).strip():
+        r.add(_line(doc, "scenario"), "scenario", f"a title, in text, not {_shown(name)}")
+
+    patch = PATCH
+    if "patch" in doc:
+        if not isinstance(doc["patch"], str) or not doc["patch"].strip():
+            r.add(_line(doc, "patch"), "patch", f"a patch file or folder, as a path, not {_shown(doc['patch'])}")
+        else:
+            patch = Path(doc["patch"])
+            if not patch.is_absolute():
+                patch = (path.parent / patch).resolve()
+
+    mach = alt = None
+    if "trim" not in doc:
+        r.add(doc.line, "trim", "missing: give the start, {mach: M, alt: FT}")
+    else:
+        cond = r.mapping(doc, "trim", "{mach: M, alt: FT}")
+        if cond is not None:
+            r.keys(cond, ("mach", "alt"), "trim", "key")
+            for k in ("mach", "alt"):
+                if k not in cond:
+                    r.add(_line(cond), "trim", f"needs {k} (give {{mach: M, alt: FT}})")
+            if "mach" in cond:
+                r.note("trim: mach", _line(cond, "mach"))
+                mach = r.number(cond, "mach", "trim: mach", "a Mach number", mach_problem)
+            if "alt" in cond:
+                r.note("trim: alt", _line(cond, "alt"))
+                alt = r.number(cond, "alt", "trim: alt", "an altitude in feet", alt_problem)
+
+    ics = {}
+    raw = r.mapping(doc, "ics", f"a mapping of state: value ({', '.join(STATE)})")
+    for k in r.keys(raw or {}, STATE, "ics", "state"):
+        label = f"ics: {k}"
+        r.note(label, _line(raw, k))
+        value = r.number(raw, k, label, f"a number of {_STATE_UNITS[k]}", _STATE_CHECKS.get(k))
+        if value is not None:
+            ics[k] = value
+
+    inputs = {}
+    raw = r.mapping(doc, "inputs", f"a mapping of control: signal ({', '.join(CONTROLS)})")
+    for k in r.keys(raw or {}, CONTROLS, "inputs", "control"):
+        label = f"inputs: {k}"
+        r.note(label, _line(raw, k))
+        sig = _numbers(raw[k])
         problem = signal_problem(sig)
         if problem:
-            raise ScenarioError(f"{where}: inputs: {name}: {problem}")
-    patch = Path(doc["patch"]) if "patch" in doc else PATCH
-    if not patch.is_absolute():
-        patch = (path.parent / patch).resolve()
-    record = doc.get("record", DEFAULT_RECORD)
-    if not isinstance(record, list) or not all(isinstance(n, str) for n in record):
-        raise ScenarioError(f"{where}: record: a list of net names")
-    for key in ("t_end", "dt"):
-        if key in doc and (not isinstance(doc[key], (int, float)) or doc[key] <= 0):
-            raise ScenarioError(f"{where}: {key}: a positive number of seconds")
-    return Scenario(name=str(doc.get("scenario", path.stem)), patch=patch, mach=float(condition["mach"]),
-                    alt=float(condition["alt"]), inputs=dict(inputs), ics={k: float(v) for k, v in ics.items()},
-                    t_end=float(doc.get("t_end", 30.0)), dt=float(doc.get("dt", 1e-3)), every=int(doc.get("every", 1)),
-                    record=record, file=where)
+            r.add(_line(raw, k), label, problem)
+        else:
+            inputs[k] = sig
+
+    run = {}
+    for key, what, default in (("t_end", "a positive number of seconds", 30.0),
+                               ("dt", "a positive number of seconds", 1e-3)):
+        run[key] = default
+        if key in doc:
+            run[key] = r.number(doc, key, key, what, lambda v: None if v > 0 else f"must be > 0, not {v:g}")
+    run["every"] = 1
+    if "every" in doc:
+        v = as_number(doc["every"])
+        if not _is_number(v) or not math.isfinite(v) or v != int(v) or v < 1:
+            r.add(_line(doc, "every"), "every", f"a whole number ≥ 1 (record every n-th step), not {_shown(v)}")
+            run["every"] = None
+        else:
+            run["every"] = int(v)
+
+    record = list(DEFAULT_RECORD)
+    if "record" in doc:
+        record = _read_record(r, doc)
+
+    if None not in run.values() and record is not None:
+        for key, message in run_problems(run["t_end"], run["dt"], run["every"], len(record)):
+            r.add(_line(doc, key if key in doc else "t_end"), key, message)
+
+    if r.problems:
+        raise ScenarioError(sorted(r.problems, key=lambda p: p.line or 0))
+    return Scenario(name=str(name), patch=patch, mach=mach, alt=alt, inputs=inputs, ics=ics,
+                    t_end=float(run["t_end"]), dt=float(run["dt"]), every=run["every"], record=record,
+                    file=where, origins=r.origins)
+
+
+def _positive_speed(v):
+    return None if v > 0 else f"the airspeed must be > 0 ft/s, not {v:g}"
+
+
+_STATE_CHECKS = {"V": _positive_speed, "h": alt_problem}
+
+
+def _read_record(r: _Reader, doc):
+    value, line = doc["record"], _line(doc, "record")
+    if not isinstance(value, list) or not value:
+        r.add(line, "record", f"a list of net names, e.g. [2a, 2q, h/800], not {_shown(value)}")
+        return None
+    seen, ok = set(), True
+    for n in value:
+        if isinstance(n, (int, float)) and not isinstance(n, bool):
+            r.add(line, "record", f"{n!r} is a number; a net's name is text (quote it: '{n}')")
+            ok = False
+        elif not isinstance(n, str) or not n.strip():
+            r.add(line, "record", f"a net's name, not {_shown(n)}")
+            ok = False
+        elif n in seen:
+            r.add(line, "record", f"{n!r} is named twice")
+            ok = False
+        else:
+            seen.add(n)
+    return list(value) if ok else None
+
+
+# --------------------------------------------------------------------------- against the patch and the trim
+def _signal_range(sig) -> tuple[float, float]:
+    """The lowest and highest value a signal takes."""
+    pts = signal_points(sig)
+    if pts is None:
+        a, _f, _ph, off = sine_parameters(sig)
+        return off - abs(a), off + abs(a)
+    vs = [v for _t, v in pts]
+    return min(vs), max(vs)
+
+
+def _travel(net, control: str) -> tuple[float, float]:
+    """How far a control can go on the patch: the machine unit over its net's scale (the lever: 0 to 2)."""
+    span = MACHINE_UNIT / abs(net.scale) if net.scale else math.inf
+    lo, hi = -span, span
+    if control == "pla":
+        lo, hi = max(lo, PLA_RANGE[0]), min(hi, PLA_RANGE[1])
+    return lo, hi
+
+
+def flight_problems(sc: Scenario, patch: Patch, tr, ref: Reference) -> list[Problem]:
+    """What stops ``sc`` flying on ``patch`` from trim ``tr``, each where it was given; [] if nothing.
+
+    The recorded nets, the run (with any overrides), each control's
+    deflection (trim plus input) against its travel, each explicit state
+    against its integrator's ±100 V and the start's Mach against the cards.
+    """
+    problems = []
+
+    def add(key, message):
+        file, line, name = sc.at(key)
+        problems.append(Problem(file, line, name, message))
+
+    nets = patch.nets
+    n_record = len(set(nets) | set(BUILTIN_NETS))
+    if sc.record is not None:
+        n_record = len(sc.record)
+        seen = set()
+        for n in sc.record:
+            if n not in nets and n not in BUILTIN_NETS:
+                add("record", f"no net {n!r} on the patch{_suggest(n, nets)}")
+            elif n in seen:
+                add("record", f"{n!r} is named twice")
+            seen.add(n)
+    names = {}
+    for k in ("t_end", "dt", "every", "record"):
+        file, _line, name = sc.at(k)
+        names[k] = name if file == COMMAND_LINE else f"{name}, or {OPTIONS[k]}"
+    for key, message in run_problems(sc.t_end, sc.dt, sc.every, n_record, names):
+        add(key, message)
+
+    blocks = control_inputs(patch)
+    for name in CONTROLS:
+        block, net = blocks[name]
+        base = float(getattr(tr.controls, name))
+        lo, hi = _signal_range(sc.inputs[name]) if name in sc.inputs else (0.0, 0.0)
+        t_lo, t_hi = _travel(nets[net], name)
+        reach = [v for v in (base + lo, base + hi) if not t_lo - 1e-12 <= v <= t_hi + 1e-12]
+        if reach:
+            unit = nets[net].unit if nets[net].unit not in ("1", "") else ""
+            u = f" {unit}" if unit else ""
+            what = (f"trim {base:+.4g}{u} + input from {lo:+.4g} to {hi:+.4g}" if name in sc.inputs
+                    else f"the trim's setting")
+            add(f"inputs: {name}" if name in sc.inputs else "trim",
+                f"{_CONTROL_NAMES[name]} would reach {reach[0]:+.4g}{u} ({what}); its travel is "
+                f"{t_lo:+.4g} to {t_hi:+.4g}{u} ({'the lever: 0 idle, 1 military, 2 full afterburner; ' if name == 'pla' else ''}"
+                f"±{MACHINE_UNIT:g} V at {nets[net].scale:g} V per {unit or 'unit'} on {block}'s net {net})")
+
+    x0 = _start(sc, tr)
+    for name, (block, net) in state_integrators(patch).items():
+        value, scale = x0[STATE.index(name)], nets[net].scale
+        if abs(scale * value) > MACHINE_UNIT:
+            span = MACHINE_UNIT / abs(scale)
+            unit = _STATE_UNITS[name]
+            add(f"ics: {name}" if name in sc.ics else "trim",
+                f"{name} = {value:g} {unit} is {scale * value:+.4g} V on {block}'s net {net} "
+                f"({scale:g} V per {unit}): beyond the machine's ±{MACHINE_UNIT:g} V, ±{span:g} {unit}")
+    if "V" in sc.ics or "h" in sc.ics:
+        V, h = x0[STATE.index("V")], x0[STATE.index("h")]
+        if V > 0 and alt_problem(h) is None:
+            M = V * ref.atmosphere(h)[0]
+            lo, hi = MACH_RANGE
+            if not lo < M <= hi:
+                add("ics: V" if "V" in sc.ics else "ics: h",
+                    f"the start, V = {V:g} ft/s at {h:,.0f} ft, is M {M:.3g}: outside the cards' "
+                    f"{lo:g} < M ≤ {hi:g}")
+    return problems
+
+
+def _start(sc: Scenario, tr):
+    x0 = tr.state.copy()
+    for name, value in sc.ics.items():
+        x0[STATE.index(name)] = value
+    return x0
 
 
 @dataclass
@@ -155,12 +558,17 @@ def set_up(sc: Scenario, ref=None):
 
     The reference is trimmed at the scenario's condition, any explicit ``ics``
     go on top of the trim, and ``settings`` are the machine settings there.
+    Before the patch is compiled, :func:`flight_problems` checks the scenario
+    against the patch and the trim; what it finds is one :class:`ScenarioError`.
     """
-    tr = trim(sc.mach, sc.alt, ref or Reference())
-    m = build_machine(sc.patch, sc.inputs)
-    x0 = tr.state.copy()
-    for name, value in sc.ics.items():
-        x0[STATE.index(name)] = value
+    ref = ref or Reference()
+    tr = trim(sc.mach, sc.alt, ref)
+    p = sc.patch if isinstance(sc.patch, Patch) else load_patch(sc.patch)
+    problems = flight_problems(sc, p, tr, ref)
+    if problems:
+        raise ScenarioError(sorted(problems, key=lambda q: (q.file != sc.file, q.line or 0)))
+    m = build_machine(p, sc.inputs)
+    x0 = _start(sc, tr)
     return m, tr, settings(m, x0, tr.controls), x0
 
 
