@@ -1,11 +1,19 @@
 """The ``arrow-analog`` command: run, check, kinds, cards, trim, modes, envelope, scaling, bench.
 
 Every error about what it was given is an :class:`~arrow_analog.errors.AnalogError`,
-printed as one line (or a ``file:line: element: message`` list), never a traceback.
+printed as one line (or a ``file:line: element: message`` list), never a traceback;
+so is a bad argument, and an output file that cannot be written.
+
+Exit status: 0 the command completed; 1 bad input (a patch, scenario, card
+set, argument or output file that cannot be used; a run refused); 2 no
+command given (the help is printed); 3 a run stopped at its first overload
+(``--halt-on-overload``); 130 interrupted (Ctrl-C); 141 the output pipe was
+closed (``| head``).
 """
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from pathlib import Path
@@ -20,8 +28,8 @@ from .flight.envelope import envelope_table, level_envelope
 from .flight.modes import modes, modes_table, patch_modes
 from .flight.reference import Reference
 from .flight.scaling import scaling_report, scaling_survey
-from .flight.scenario import fly, is_scenario, load_scenario
-from .flight.trim import trim
+from .flight.scenario import COMMAND_LINE, OPTIONS, ScenarioError, fly, is_scenario, load_scenario, run_problems
+from .flight.trim import check_condition, trim
 from .machine import load
 from .plots import draw_cards, envelope_figure, save, strip_chart
 from .recording import free_name, may_write
@@ -30,18 +38,81 @@ from .resources import data_path, shipped
 DEFAULT_PATCH = data_path("examples", "arrow_elevator_doublet.yaml")
 DEFAULT_T_END = 10.0
 DEFAULT_DT = 1e-3
+#: what the output files may be: the recording's formats, the chart's (the first is the default suffix)
+OUT_SUFFIXES = (".csv", ".npz")
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+#: exit status
+EXIT_OK, EXIT_BAD, EXIT_NO_COMMAND, EXIT_HALTED, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+
+
+class Refused(AnalogError, ValueError):
+    """A command-line argument, or an output file, that cannot be used."""
+
+
+class _Usage(Exception):
+    """argparse could not read the command line."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, its errors one line (and exit status 1) instead of the usage and exit status 2."""
+
+    def error(self, message):
+        raise _Usage(f"{self.prog}: {message} (see {self.prog} --help)")
+
+
+def _number(text) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def _seconds(text) -> float:
+    value = _number(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"a number of seconds ≥ 0, not {text!r}")
+    return value
+
+
+def _nonneg(text) -> float:
+    value = _number(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"a number ≥ 0, not {text!r}")
+    return value
+
+
+def _step(text) -> float:
+    value = _number(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"a number of seconds > 0, not {text!r}")
+    return value
+
+
+def _whole(text) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a whole number ≥ 1, not {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"a whole number ≥ 1, not {text!r}")
+    return value
 
 
 def _parse_set(items):
     out = {}
     for item in items or ():
         name, eq, value = item.partition("=")
-        if not eq:
-            raise SystemExit(f"arrow-analog: --set {item!r}: write NAME=VALUE, e.g. P1.k=0.25")
+        if not eq or not name.strip():
+            raise Refused(f"--set {item!r}: write NAME=VALUE, e.g. P1.k=0.25")
         try:
             out[name.strip()] = float(value)
         except ValueError:
-            raise SystemExit(f"arrow-analog: --set {item!r}: {value!r} is not a number") from None
+            raise Refused(f"--set {item!r}: {value!r} is not a number") from None
+        if not math.isfinite(out[name.strip()]):
+            raise Refused(f"--set {item!r}: {value.strip()!r} is not a finite number")
     return out
 
 
@@ -52,9 +123,12 @@ def _parse_modes(text):
     for part in text.split(","):
         t, _, m = part.partition(":")
         try:
-            modes.append((float(t), m.strip().upper()))
+            t = float(t)
         except ValueError:
-            raise SystemExit(f"arrow-analog: --modes {text!r}: write T:MODE,..., e.g. 0:IC,1:OP") from None
+            raise Refused(f"--modes {text!r}: write T:MODE,..., e.g. 0:IC,1:OP") from None
+        if not (math.isfinite(t) and t >= 0):
+            raise Refused(f"--modes {text!r}: a switch's time is a finite number of seconds ≥ 0, not {t:g}")
+        modes.append((t, m.strip().upper()))
     return modes
 
 
@@ -81,12 +155,23 @@ def cmd_run(args) -> int:
     except PatchError as e:
         return _fail(f"{patch}: the patch has {len(e.problems)} problem(s):\n{e}")
     set_ = _parse_set(args.set)
+    modes_ = _parse_modes(args.modes)
     nets = [n.strip() for n in args.nets.split(",")] if args.nets else None
-    for n in nets or ():
+    for i, n in enumerate(nets or ()):
         if n not in m.program.net_index:
             return _fail(f"arrow-analog: --nets: no net {n!r} in {patch}")
-    rec = m.run(args.t_end, dt=args.dt, method=args.method, every=args.every, set=set_,
-                modes=_parse_modes(args.modes), halt_on_overload=args.halt_on_overload,
+        if n in nets[:i]:
+            return _fail(f"arrow-analog: --nets: {n!r} is named twice")
+    every = args.every or 1
+    # a plain patch records every net (--nets only chooses what is printed and drawn)
+    names = {"t_end": "--t-end", "dt": "--dt", "every": "--every", "record": None}
+    for key, message in run_problems(args.t_end, args.dt, every, len(m.nets), names):
+        return _fail(f"arrow-analog: {names.get(key) or 'the run'}: {message}")
+    out, plot = _outputs(args, patch.stem if default_job else None)
+    if out is False or plot is False:
+        return EXIT_BAD
+    rec = m.run(args.t_end, dt=args.dt, method=args.method, every=every, set=set_,
+                modes=modes_, halt_on_overload=args.halt_on_overload,
                 progress=True if args.progress else None)
     title = m.patch.title or patch.stem
     print(f"{patch}: {title}")
@@ -96,11 +181,7 @@ def cmd_run(args) -> int:
         [n for n in m.nets if n not in ("+ref", "-ref", "gnd")]
     _print_table(rec, show)
     print(rec.overload_report())
-    out, plot = args.out, args.plot
-    if default_job:
-        out = out or free_name(Path("out") / f"{patch.stem}.csv")
-        plot = plot or free_name(Path("out") / f"{patch.stem}.png")
-    return _write(args, rec, out, plot, show, title, m)
+    return _write(rec, out, plot, show, title, m)
 
 
 def _fly(args, path, default_job) -> int:
@@ -108,18 +189,20 @@ def _fly(args, path, default_job) -> int:
     if args.modes:
         return _fail("arrow-analog: --modes does not apply to a scenario, which starts in OP from its trim")
     sc = load_scenario(path)
-    if args.t_end_given:
-        sc.t_end = args.t_end
-    if args.dt_given:
-        sc.dt = args.dt
-    if args.every != 1:
-        sc.every = args.every
-    if args.nets:
-        sc.record = [n.strip() for n in args.nets.split(",")]
+    overrides = {"t_end": args.t_end if args.t_end_given else None, "dt": args.dt if args.dt_given else None,
+                 "every": args.every, "record": [n.strip() for n in args.nets.split(",")] if args.nets else None}
+    for key, value in overrides.items():
+        if value is not None:
+            setattr(sc, key, value)
+            sc.origins[key] = (COMMAND_LINE, None, OPTIONS[key])
+    set_ = _parse_set(args.set)
+    out, plot = _outputs(args, path.stem if default_job else None)
+    if out is False or plot is False:
+        return EXIT_BAD
     ref = Reference()
     try:
         flight = fly(sc, ref, progress=True if args.progress else None, method=args.method,
-                     set=_parse_set(args.set), halt_on_overload=args.halt_on_overload)
+                     set=set_, halt_on_overload=args.halt_on_overload)
     except PatchError as e:
         return _fail(f"{sc.patch}: the patch has {len(e.problems)} problem(s):\n{e}")
     m, rec, tr = flight.machine, flight.recording, flight.trim
@@ -130,29 +213,83 @@ def _fly(args, path, default_job) -> int:
     print(f"flight: {len(m.patch.blocks)} blocks, {rec.method} at dt = {sc.dt:g} s for {sc.t_end:g} s ({rec.status})")
     _print_table(rec, list(rec.nets))
     print(rec.overload_report())
+    return _write(rec, out, plot, list(rec.nets), sc.name, m)
+
+
+def _outputs(args, default_stem):
+    """The recording's and the chart's paths, settled before the run: (out, plot), each a Path or None.
+
+    The default job writes both under ``out/``, under a free name.  A path
+    that cannot be written is refused (:func:`output_path`); one that exists
+    and may not be overwritten is False (the message printed).
+    """
     out, plot = args.out, args.plot
-    if default_job:
-        out = out or free_name(Path("out") / f"{path.stem}.csv")
-        plot = plot or free_name(Path("out") / f"{path.stem}.png")
-    return _write(args, rec, out, plot, list(rec.nets), sc.name, m)
+    if default_stem is not None:
+        out = out or free_name(Path("out") / f"{default_stem}.csv")
+        plot = plot or free_name(Path("out") / f"{default_stem}.png")
+    settled = []
+    for path, option, suffixes in ((out, "--out", OUT_SUFFIXES), (plot, "--plot", PLOT_SUFFIXES)):
+        if path is None:
+            settled.append(None)
+            continue
+        path = output_path(path, option, suffixes)
+        if not may_write(path, args.force):
+            _fail(f"arrow-analog: {path} exists; not overwritten (use --force, or another {option})")
+            path = False
+        settled.append(path)
+    return tuple(settled)
 
 
-def _write(args, rec, out, plot, nets, title, m) -> int:
+def output_path(path, option: str, suffixes) -> Path:
+    """``path`` as a file the command may write, its suffix settled; else :class:`Refused`, saying why.
+
+    A name without a suffix gets the first of ``suffixes`` (before anyone
+    asks whether it may be overwritten); another suffix is refused, naming
+    those that are known.  A folder, a device or anything else that is not
+    a regular file is refused, and so is a folder that cannot be written in.
+    """
+    raw = str(path)
+    if not raw.strip():
+        raise Refused(f"{option}: give a file name, e.g. run{suffixes[0]}")
+    path = Path(path)
+    what = "a recording" if option == "--out" else "a chart"
+    known = ", ".join(suffixes[:-1]) + f" or {suffixes[-1]}"
+    if path.is_dir() or raw.endswith(("/", os.sep)):
+        raise Refused(f"{option} {raw}: is a folder; name a file in it, e.g. {path / ('run' + suffixes[0])}")
+    if path.exists() and not path.is_file():
+        raise Refused(f"{option} {raw}: not a regular file (a device, pipe or socket); name a file")
+    if not path.suffix:
+        path = path.with_name(path.name + suffixes[0])
+    if path.suffix.lower() not in suffixes:
+        raise Refused(f"{option} {raw}: unknown suffix {path.suffix!r}: {what} is {known}")
+    if path.is_dir():
+        raise Refused(f"{option} {path}: is a folder; name a file in it, e.g. {path / ('run' + suffixes[0])}")
+    if path.exists() and not path.is_file():
+        raise Refused(f"{option} {path}: not a regular file (a device, pipe or socket); name a file")
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise Refused(f"{option} {path}: {folder} is not a folder")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise Refused(f"{option} {path}: cannot write in {folder}: permission denied")
+    return path
+
+
+def _write(rec, out, plot, nets, title, m) -> int:
+    """Write the recording and the chart (paths settled by :func:`_outputs`); the run's exit status."""
     if out:
-        out = Path(out)
-        if not may_write(out, args.force):
-            return _fail(f"arrow-analog: {out} exists; not overwritten (use --force, or another --out)")
         out.parent.mkdir(parents=True, exist_ok=True)
         rec.save(out, overwrite=True)
         print(f"recording: {out}")
     if plot:
-        plot = Path(plot)
-        if not may_write(plot, args.force):
-            return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
         driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads}
         strip_chart(rec, nets[:8], plot, title=title, overloaded=driven)
         print(f"strip chart: {plot}")
-    return 0
+    if rec.status != "completed":
+        return _fail(f"arrow-analog: the run {rec.status} (--halt-on-overload): exit status {EXIT_HALTED}",
+                     EXIT_HALTED)
+    return EXIT_OK
 
 
 def _print_table(rec, nets):
@@ -214,6 +351,7 @@ def cmd_cards(args) -> int:
 
 
 def cmd_trim(args) -> int:
+    check_condition(args.mach, args.alt)         # before the cards are read
     ref = Reference()
     tr = trim(args.mach, args.alt, ref)
     print(tr.report())
@@ -235,12 +373,12 @@ def _print_modes(ref, tr, machine=None):
 
 
 def cmd_envelope(args) -> int:
+    plot = output_path(args.plot or free_name(Path("out") / "envelope.png"), "--plot", PLOT_SUFFIXES)
+    if not may_write(plot, args.force):              # asked before the survey, not after
+        return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
     rows = level_envelope(progress=True)
     print("level-flight envelope of the engineering reference (cards cg29):")
     print(envelope_table(rows))
-    plot = Path(args.plot) if args.plot else free_name(Path("out") / "envelope.png")
-    if not may_write(plot, args.force):
-        return _fail(f"arrow-analog: {plot} exists; not overwritten (use --force, or another --plot)")
     save(envelope_figure(rows), plot)
     print(f"envelope chart: {plot}")
     return 0
@@ -257,23 +395,24 @@ def cmd_bench(args) -> int:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="arrow-analog",
+    p = _Parser(prog="arrow-analog",
                                 description="The Avro Arrow flight simulator's analog computer, at its patch panel.")
     p.add_argument("--version", action="version", version=f"arrow-analog {__version__}")
     sub = p.add_subparsers(dest="cmd")
 
     r = sub.add_parser("run", help="run a patch: overload report, recording, strip chart")
     r.add_argument("patch", nargs="?", help=f"patch or scenario file, folder of sheets, or a shipped example's name (default: the shipped examples/{DEFAULT_PATCH.name})")
-    r.add_argument("--t-end", type=float, default=None, help="run length, s (default 10; a scenario's own)")
-    r.add_argument("--dt", type=float, default=None, help="step, s (default 0.001; a scenario's own)")
+    r.add_argument("--t-end", type=_seconds, default=None, help="run length, s (default 10; a scenario's own)")
+    r.add_argument("--dt", type=_step, default=None, help="step, s (default 0.001; a scenario's own)")
     r.add_argument("--method", default="rk4", help="rk4 (default), heun, midpoint or euler")
-    r.add_argument("--every", type=int, default=1, help="record every n-th step")
+    r.add_argument("--every", type=_whole, default=None, help="record every n-th step (default 1; a scenario's own)")
     r.add_argument("--set", action="append", metavar="NAME=VALUE", help="set BLOCK.PARAM for this run")
     r.add_argument("--modes", help="integrator modes at times, e.g. 0:IC,1:OP,5:HOLD")
     r.add_argument("--nets", help="comma-separated nets to print and plot (default: integrator outputs)")
-    r.add_argument("--out", help="write the recording (.csv or .npz)")
-    r.add_argument("--plot", help="write a strip chart (.png)")
-    r.add_argument("--halt-on-overload", action="store_true", help="stop at the first overload")
+    r.add_argument("--out", help="write the recording (.csv or .npz; no suffix: .csv)")
+    r.add_argument("--plot", help="write a strip chart (.png, .pdf or .svg; no suffix: .png)")
+    r.add_argument("--halt-on-overload", action="store_true",
+                   help=f"stop at the first overload (exit status {EXIT_HALTED} when it does)")
     r.add_argument("--force", action="store_true", help="overwrite --out/--plot files that exist")
     r.add_argument("--progress", action="store_true", help="always show progress")
     r.set_defaults(func=cmd_run)
@@ -282,9 +421,9 @@ def main(argv=None) -> int:
     c.add_argument("patch", help="patch file, folder of sheets, or a shipped patch's name (arrow)")
     c.add_argument("--static", action="store_true",
                    help="also the static check: every amplifier in IC mode against the reference, at trim")
-    c.add_argument("--mach", type=float, default=0.9)
-    c.add_argument("--alt", type=float, default=30000.0, help="altitude, ft")
-    c.add_argument("--tol", type=float, default=0.1, help="volts (default 0.1)")
+    c.add_argument("--mach", type=_number, default=0.9, help="0 < M ≤ 2.5")
+    c.add_argument("--alt", type=_number, default=30000.0, help="altitude, ft (0 to 80,000)")
+    c.add_argument("--tol", type=_nonneg, default=0.1, help="volts (default 0.1)")
     c.set_defaults(func=cmd_check)
 
     k = sub.add_parser("kinds", help="the element kinds: equations, ports, parameters")
@@ -299,25 +438,30 @@ def main(argv=None) -> int:
     for name, what in (("trim", "trim for steady level flight at a Mach number and altitude"),
                        ("modes", "trim, linearize and print the modes")):
         tp = sub.add_parser(name, help=what)
-        tp.add_argument("--mach", type=float, default=0.9)
-        tp.add_argument("--alt", type=float, default=30000.0, help="altitude, ft")
+        tp.add_argument("--mach", type=_number, default=0.9, help="0 < M ≤ 2.5")
+        tp.add_argument("--alt", type=_number, default=30000.0, help="altitude, ft (0 to 80,000)")
         tp.set_defaults(func=cmd_trim)
 
     e = sub.add_parser("envelope", help="the level-flight envelope the cards allow: table and chart")
-    e.add_argument("--plot", help="the chart's PNG (default: out/envelope.png, never overwritten)")
+    e.add_argument("--plot", help="the chart (.png, .pdf or .svg; default: out/envelope.png, never overwritten)")
     e.add_argument("--force", action="store_true")
     e.set_defaults(func=cmd_envelope)
 
     sc = sub.add_parser("scaling", help="each amplifier's peak |V| over the envelope runs; flags low and overloaded")
-    sc.add_argument("--low", type=float, default=5.0, help="flag amplifiers whose peak stays under this, V")
+    sc.add_argument("--low", type=_nonneg, default=5.0, help="flag amplifiers whose peak stays under this, V")
     sc.set_defaults(func=cmd_scaling)
 
     b = sub.add_parser("bench", help="steps per second of the kernel and the oracle; start-up time")
-    b.add_argument("--seconds", type=float, default=60.0, help="simulated seconds for the kernel timing")
-    b.add_argument("--repeat", type=int, default=5)
+    b.add_argument("--seconds", type=_step, default=60.0, help="simulated seconds for the kernel timing")
+    b.add_argument("--repeat", type=_whole, default=5)
     b.set_defaults(func=cmd_bench)
 
-    args = p.parse_args(argv)
+    try:
+        args = p.parse_args(argv)
+    except _Usage as e:
+        return _fail(str(e), EXIT_BAD)
+    except SystemExit as e:                  # --help, --version: printed, and done
+        return e.code if isinstance(e.code, int) else EXIT_OK
     if args.cmd == "run":
         args.t_end_given = args.t_end is not None
         if args.t_end is None:
@@ -327,13 +471,17 @@ def main(argv=None) -> int:
             args.dt = DEFAULT_DT
     if args.cmd is None:
         p.print_help()
-        return 2
+        return EXIT_NO_COMMAND
     try:
         code = args.func(args)
         sys.stdout.flush()                   # a closed pipe shows here, not at exit
         return code
     except PatchError as e:
         return _fail(f"{len(e.problems)} problem(s):\n{e}")
+    except ScenarioError as e:               # one line, or the list
+        if len(e.problems) == 1:
+            return _fail(f"arrow-analog: {e}")
+        return _fail(f"{len(e.problems)} problems:\n{e}")
     except AnalogError as e:             # every error about what the command was given: one line
         return _fail(f"arrow-analog: {e}")
     except OSError as e:
@@ -341,7 +489,7 @@ def main(argv=None) -> int:
             return _closed_output()
         return _fail(f"arrow-analog: {e.filename or ''}{': ' if e.filename else ''}{e.strerror or e}")
     except KeyboardInterrupt:
-        return _fail("interrupted", 130)
+        return _fail("interrupted", EXIT_INTERRUPTED)
 
 
 def _closed_output() -> int:
