@@ -1,0 +1,4 @@
+# expect: a scenario is a mapping
+[
+scenario: in a list
+]

@@ -1,0 +1,5 @@
+# expect: signal_bool.yaml:5: inputs: de: step: every value must be a finite number
+scenario: x
+trim: {mach: 0.9, alt: 30000}
+inputs:
+  de: {step: {t: 1, v: true}}
