@@ -22,7 +22,6 @@ a real terminal or a closed stdin run as subprocesses.
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest

@@ -495,10 +495,11 @@ def flight_problems(sc: Scenario, patch: Patch, tr, ref: Reference) -> list[Prob
             unit = nets[net].unit if nets[net].unit not in ("1", "") else ""
             u = f" {unit}" if unit else ""
             what = (f"trim {base:+.4g}{u} + input from {lo:+.4g} to {hi:+.4g}" if name in sc.inputs
-                    else f"the trim's setting")
+                    else "the trim's setting")
+            lever = "the lever: 0 idle, 1 military, 2 full afterburner; " if name == "pla" else ""
             add(f"inputs: {name}" if name in sc.inputs else "trim",
                 f"{_CONTROL_NAMES[name]} would reach {reach[0]:+.4g}{u} ({what}); its travel is "
-                f"{t_lo:+.4g} to {t_hi:+.4g}{u} ({'the lever: 0 idle, 1 military, 2 full afterburner; ' if name == 'pla' else ''}"
+                f"{t_lo:+.4g} to {t_hi:+.4g}{u} ({lever}"
                 f"±{MACHINE_UNIT:g} V at {nets[net].scale:g} V per {unit or 'unit'} on {block}'s net {net})")
 
     x0 = _start(sc, tr)
