@@ -30,7 +30,7 @@ from .flight.reference import Reference
 from .flight.scaling import scaling_report, scaling_survey
 from .flight.scenario import COMMAND_LINE, OPTIONS, ScenarioError, fly, is_scenario, load_scenario, run_problems
 from .flight.trim import check_condition, trim
-from .machine import load
+from .machine import NonFiniteError, RunInterrupted, load
 from .plots import draw_cards, envelope_figure, save, strip_chart
 from .recording import free_name, may_write
 from .resources import data_path, shipped
@@ -170,10 +170,13 @@ def cmd_run(args) -> int:
     out, plot = _outputs(args, patch.stem if default_job else None)
     if out is False or plot is False:
         return EXIT_BAD
-    rec = m.run(args.t_end, dt=args.dt, method=args.method, every=every, set=set_,
-                modes=modes_, halt_on_overload=args.halt_on_overload,
-                progress=True if args.progress else None)
     title = m.patch.title or patch.stem
+    try:
+        rec = m.run(args.t_end, dt=args.dt, method=args.method, every=every, set=set_,
+                    modes=modes_, halt_on_overload=args.halt_on_overload,
+                    progress=True if args.progress else None)
+    except (RunInterrupted, NonFiniteError) as e:
+        return _cut_short(e, out, plot, title, m)
     print(f"{patch}: {title}")
     print(f"  {len(m.patch.blocks)} blocks, {len(m.integrators())} integrators; "
           f"{rec.method} at dt = {args.dt:g} s to t = {rec.t[-1]:g} s ({rec.status})")
@@ -205,6 +208,8 @@ def _fly(args, path, default_job) -> int:
                      set=set_, halt_on_overload=args.halt_on_overload)
     except PatchError as e:
         return _fail(f"{sc.patch}: the patch has {len(e.problems)} problem(s):\n{e}")
+    except (RunInterrupted, NonFiniteError) as e:
+        return _cut_short(e, out, plot, sc.name, None)
     m, rec, tr = flight.machine, flight.recording, flight.trim
     print(f"{path}: {sc.name}")
     print(tr.report())
@@ -276,6 +281,20 @@ def output_path(path, option: str, suffixes) -> Path:
     return path
 
 
+def _cut_short(e, out, plot, title, m) -> int:
+    """A run that Ctrl-C or a NaN stopped: what it simulated is reported and written, marked as such."""
+    rec = e.recording
+    print(f"the run was cut short: {rec.status}; {len(rec.t)} samples kept"
+          + (f", to t = {rec.t[-1]:g} s" if len(rec.t) else ""))
+    if len(rec.t):
+        _print_table(rec, list(rec.nets)[:12])
+        print(rec.overload_report())
+        _write(rec, out, plot, list(rec.nets), f"{title} ({rec.status})", m)
+    if isinstance(e, NonFiniteError):
+        return _fail(f"arrow-analog: {e}", EXIT_BAD)
+    return _fail(f"arrow-analog: {rec.status}", EXIT_INTERRUPTED)
+
+
 def _write(rec, out, plot, nets, title, m) -> int:
     """Write the recording and the chart (paths settled by :func:`_outputs`); the run's exit status."""
     if out:
@@ -283,10 +302,10 @@ def _write(rec, out, plot, nets, title, m) -> int:
         rec.save(out, overwrite=True)
         print(f"recording: {out}")
     if plot:
-        driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads}
+        driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads} if m is not None else set()
         strip_chart(rec, nets[:8], plot, title=title, overloaded=driven)
         print(f"strip chart: {plot}")
-    if rec.status != "completed":
+    if rec.status.startswith("halted"):
         return _fail(f"arrow-analog: the run {rec.status} (--halt-on-overload): exit status {EXIT_HALTED}",
                      EXIT_HALTED)
     return EXIT_OK

@@ -123,9 +123,11 @@ class Machine:
         if abs(n_steps * dt - t_end) > 1e-9 * max(1.0, t_end):
             raise SettingError(f"t_end {t_end} is not a whole number of steps of {dt}")
         names = list(prog.net_names) if record is None else list(record)
-        for n in names:
+        for i, n in enumerate(names):
             if n not in prog.net_index:
                 raise SettingError(f"cannot record {n!r}: no such net")
+            if n in names[:i]:
+                raise SettingError(f"cannot record {n!r} twice")
         x = prog.initial_state(par) if x0 is None else np.array(x0, dtype=float)
         if x.shape != (max(prog.n_states, 0),):
             raise SettingError(f"x0 has {x.shape} states, the patch has {prog.n_states}")

@@ -136,3 +136,37 @@ def test_scenario_run_takes_dt_method_set_and_nets(tmp_path, capsys):
     assert "--modes does not apply" in capsys.readouterr().err
     assert main(["run", sc, "--t-end", "1", "--set", "NOPE.k=1"]) == 1
     assert "no block 'NOPE'" in capsys.readouterr().err
+
+
+def test_ctrl_c_during_a_run_writes_what_was_simulated_and_exits_130(tmp_path, monkeypatch, capsys):
+    import signal
+
+    from arrow_analog import kernel, machine
+    real, calls = kernel.run, []
+
+    def press_ctrl_c_during_the_second_chunk(*args):
+        calls.append(1)
+        if len(calls) == 2:
+            signal.raise_signal(signal.SIGINT)
+        return real(*args)
+    monkeypatch.setattr(kernel, "run", press_ctrl_c_during_the_second_chunk)
+    monkeypatch.setitem(machine.CHUNK_STEPS, "numba", 1000)
+    out = tmp_path / "cut.csv"
+    assert main(["run", "oscillator", "--t-end", "10", "--out", str(out)]) == 130
+    captured = capsys.readouterr()
+    assert "cut short: interrupted at t = 2 s" in captured.out and "Traceback" not in captured.err
+    rows = out.read_text().splitlines()
+    assert rows[1].startswith("s (interrupted at t = 2 s)") and len(rows) == 2 + 2001   # whole, and marked
+
+
+def test_a_nan_stops_the_command_naming_the_element_and_keeps_the_recording(tmp_path, capsys):
+    patch = tmp_path / "nan.yaml"
+    patch.write_text("blocks:\n"
+                     "  - {name: U, kind: input, signal: {step: {t: 0.5, v: 1.0e+308}}, out: u}\n"
+                     "  - {name: A2, kind: summer, in: {u: 1.0e+308}, out: d}\n"
+                     "  - {name: I1, kind: integrator, in: {+ref: 0.01}, out: x}\n")
+    out = tmp_path / "nan.csv"
+    assert main(["run", str(patch), "--t-end", "1", "--dt", "0.01", "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert f"{patch}:3: A2: its output 'd' went NaN or infinite at t = 0.5 s" in err and "Traceback" not in err
+    assert len(out.read_text().splitlines()) == 2 + 50                               # t = 0 .. 0.49

@@ -106,6 +106,7 @@ def test_run_from_a_given_state(example, answer):
     ({"t_end": 1.0, "every": 0}, ValueError, "every must be a whole number >= 1"),
     ({"t_end": 1.0, "every": 2.7}, ValueError, "every must be a whole number >= 1, not 2.7"),
     ({"t_end": 1.0, "method": "rk45"}, ValueError, "unknown method 'rk45'"),
+    ({"t_end": 1.0, "record": ["x", "kx", "x"]}, KeyError, "cannot record 'x' twice"),
     ({"t_end": 1.0, "engine": "gpu"}, ValueError, "engine is one of numba, oracle, not 'gpu'"),
 ])
 def test_run_refuses_bad_arguments(example, kwargs, error, message):
