@@ -95,8 +95,10 @@ from __future__ import annotations
 
 import difflib
 import math
+import os
 import re
-from dataclasses import dataclass, field
+import stat
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from pathlib import Path
 
@@ -104,6 +106,7 @@ import yaml
 
 from .elements import BUILTIN_NETS, KINDS, MACHINE_UNIT, Kind
 from .errors import PatchError, Problem
+from .safeyaml import MAX_INT_DIGITS, LimitError, LinedSafeLoader, LongInt, Unreadable, read_text, shown
 
 
 # --------------------------------------------------------------------------- data
@@ -159,62 +162,55 @@ class Patch:
     files: list
     card_set: str | None = None
     title: str = ""
+    #: (file, line) of the ``card_set:`` that named the card set, if a sheet did
+    card_set_at: tuple | None = None
+    #: True for the part of a patch with problems that could be checked further
+    #: (``PatchError.patch``): blocks or reads are missing from it
+    partial: bool = False
 
     def problem(self, block_name: str, message: str) -> Problem:
         b = self.blocks[block_name]
         return Problem(b.file, b.line, b.name, message)
 
 
-# --------------------------------------------------------------------------- YAML with lines
-class _Mapping(dict):
-    line: int = 0
-    key_lines: dict
+# --------------------------------------------------------------------------- YAML with lines and limits
+def _parse_yaml(text: str, filename: str, max_nodes: int | None = None):
+    """One sheet's YAML, read by :class:`LinedSafeLoader` within its limits; ``(doc, nodes)``.
 
-
-class _List(list):
-    line: int = 0
-
-
-class LinedSafeLoader(yaml.SafeLoader):
-    """``yaml.SafeLoader`` that records each mapping's and key's line (1-based)."""
-
-    def construct_mapping(self, node, deep=False):
-        self.flatten_mapping(node)
-        m = _Mapping()
-        m.line = node.start_mark.line + 1
-        m.key_lines = {}
-        for key_node, value_node in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            if not isinstance(key, (str, int, float, bool)) or key is None:
-                raise yaml.constructor.ConstructorError(
-                    None, None, "a mapping key must be a plain scalar", key_node.start_mark)
-            key = str(key)
-            if key in m:
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"duplicate key {key!r}", key_node.start_mark)
-            m[key] = self.construct_object(value_node, deep=deep)
-            m.key_lines[key] = key_node.start_mark.line + 1
-        return m
-
-    def construct_sequence(self, node, deep=False):
-        seq = _List(self.construct_object(child, deep=deep) for child in node.value)
-        seq.line = node.start_mark.line + 1
-        return seq
-
-
-LinedSafeLoader.add_constructor("tag:yaml.org,2002:map", LinedSafeLoader.construct_mapping)
-LinedSafeLoader.add_constructor("tag:yaml.org,2002:seq", LinedSafeLoader.construct_sequence)
-
-
-def _parse_yaml(text: str, filename: str):
+    Raises :class:`PatchError` (one problem, with the line where known).
+    """
+    loader = None
     try:
-        return yaml.load(text, Loader=LinedSafeLoader)  # SafeLoader subclass: data only
+        loader = LinedSafeLoader(text)          # SafeLoader subclass: data only
+        if max_nodes is not None:
+            loader.max_nodes = min(loader.max_nodes, max_nodes)
+        return loader.get_single_data(), loader.nodes
+    except LimitError as e:
+        message = e.problem
+        if e.limit == "nodes" and loader.max_nodes < LinedSafeLoader.max_nodes:
+            message = (f"the patch's sheets have more than {MAX_PATCH_NODES:,} YAML nodes together (the limit "
+                       "of a patch), counting what aliases repeat")
+        raise PatchError([Problem(filename, e.problem_mark.line + 1, None, message)]) from None
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
-        line = mark.line + 1 if mark else None
-        raise PatchError([Problem(filename, line, None, f"YAML: {e.problem or e.context}")]) from None
+        line = mark.line + 1 if mark else 1
+        raise PatchError([Problem(filename, line, None, f"YAML: {_yaml_message(e)}")]) from None
+    except yaml.reader.ReaderError as e:
+        line = text.encode("utf-8", "replace")[:max(e.position, 0)].count(b"\n") + 1
+        raise PatchError([Problem(filename, line, None, f"YAML: {e.reason}: #x{e.character:04x}"
+                                  if isinstance(e.character, int) else f"YAML: {e.reason}")]) from None
     except yaml.YAMLError as e:
-        raise PatchError([Problem(filename, None, None, f"YAML: {e}")]) from None
+        raise PatchError([Problem(filename, 1, None, f"YAML: {shown(str(e))}")]) from None
+    except UnicodeError as e:                   # a lone surrogate: not text
+        raise PatchError([Problem(filename, 1, None, f"not valid text: {e.reason}")]) from None
+    finally:
+        if loader is not None:
+            loader.dispose()
+
+
+def _yaml_message(e: yaml.MarkedYAMLError) -> str:
+    """What a YAML error says: where it was (its context), what it found."""
+    return ": ".join(shown(str(part)) for part in (e.context, e.problem) if part)
 
 
 # --------------------------------------------------------------------------- a net's scale from its name
@@ -261,6 +257,10 @@ _TOKEN = re.compile(r"""\s*(?:
   )""", re.X)
 _TIMES = ("*", "×", "x")
 _MAX_DEPTH = 32
+#: the most numbers, names and signs in one expression (the Arrow's longest has 9)
+MAX_TOKENS = 100
+#: the most digits after a decimal point (a double needs 17 to be written exactly)
+MAX_FRACTION_DIGITS = 20
 
 
 def parse_ratio(text: str, constants: dict | None = None) -> Fraction:
@@ -293,8 +293,10 @@ def parse_ratio(text: str, constants: dict | None = None) -> Fraction:
             col = len(text) - len(text[pos:].lstrip()) + 1
             raise ValueError(f"unexpected {text[col - 1]!r} at column {col}")
         col = m.start(m.lastgroup) + 1
+        if len(tokens) == MAX_TOKENS:
+            raise ValueError(f"more than {MAX_TOKENS} numbers, names and signs (the limit of an expression)")
         if m["num"]:
-            tokens.append(("num", Fraction(m["num"].replace(",", "")), col))
+            tokens.append(("num", _decimal(m["num"], col), col))
         elif m["name"] == "x":
             tokens.append(("op", "*", col))
         elif m["name"]:
@@ -308,6 +310,19 @@ def parse_ratio(text: str, constants: dict | None = None) -> Fraction:
     if i < len(tokens):
         raise ValueError(f"unexpected {_shown(tokens[i])} at column {tokens[i][2]}")
     return value
+
+
+def _decimal(text: str, col: int) -> Fraction:
+    """A decimal of an expression, exactly; one of more digits than a double can mean is refused."""
+    mantissa = re.split("[eE]", text, maxsplit=1)[0].replace(",", "")
+    whole, _, fraction = mantissa.partition(".")
+    if len(whole.lstrip("0")) > MAX_INT_DIGITS:
+        raise ValueError(f"a number of {len(whole.lstrip('0'))} digits at column {col}: more than "
+                         f"{MAX_INT_DIGITS} digits before the point (the limit)")
+    if len(fraction) > MAX_FRACTION_DIGITS:
+        raise ValueError(f"a number of {len(fraction)} digits after the point at column {col}: more than "
+                         f"{MAX_FRACTION_DIGITS} (the limit)")
+    return Fraction(text.replace(",", ""))
 
 
 def _shown(token) -> str:
@@ -367,27 +382,54 @@ _SHEET_KEYS = {"sheet", "title", "card_set", "constants", "nets", "blocks", "not
 _NET_KEYS = {"quantity", "unit", "scale", "scale_in_name", "note"}
 _CONSTANT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _COMMON_KEYS = {"name", "kind", "source", "note"}
+#: the most sheet files in a patch folder (the Arrow has 13)
+MAX_SHEETS = 200
+#: the most blocks in a patch (the Arrow has 205, the benchmark 300)
+MAX_BLOCKS = 20_000
+#: the most YAML nodes over all of a patch's sheets, aliases expanded (each sheet's own limit is
+#: :data:`arrow_analog.safeyaml.MAX_NODES`; the Arrow's 13 sheets have 4,354 together)
+MAX_PATCH_NODES = 500_000
+#: the longest block or net name, characters
+MAX_NAME = 200
 
 
 def load_patch(path) -> Patch:
-    """Read a patch file, or every ``*.yaml`` sheet in a folder, into a :class:`Patch`."""
+    """Read a patch file, or every ``*.yaml`` sheet in a folder, into a :class:`Patch`.
+
+    Only regular files are read (:func:`arrow_analog.safeyaml.read_text`): a
+    FIFO, socket or device named ``*.yaml`` is a problem and is never opened.
+    A sheet that cannot be read is a problem and the others are still read,
+    so that one run reports them all.  File names are shown with any
+    character that cannot be printed escaped.
+    """
     path = Path(path)
-    if path.is_dir():
-        files = sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
-        if not files:
-            raise PatchError([Problem(str(path), None, None, "no .yaml sheet files in this folder")])
-    elif path.exists():
-        files = [path]
-    else:
-        raise PatchError([Problem(str(path), None, None, "no such patch file or folder")])
-    sheets = []
-    for f in files:
+    where = shown(str(path))
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        raise PatchError([Problem(where, None, None, "no such patch file or folder")]) from None
+    except (OSError, ValueError) as e:
+        raise PatchError([Problem(where, None, None, f"cannot read: {getattr(e, 'strerror', None) or e}")]) from None
+    if stat.S_ISDIR(st.st_mode):
         try:
-            text = f.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as e:
-            raise PatchError([Problem(str(f), None, None, f"cannot read: {e}")]) from None
-        sheets.append((str(f), text))
-    return build_patch(sheets)
+            files = sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
+        except OSError as e:
+            raise PatchError([Problem(where, None, None, f"cannot read the folder: {e.strerror or e}")]) from None
+        if not files:
+            raise PatchError([Problem(where, None, None, "no .yaml sheet files in this folder")])
+        if len(files) > MAX_SHEETS:
+            raise PatchError([Problem(where, None, None, f"{len(files):,} sheet files: more than the limit "
+                                                         f"of {MAX_SHEETS} a patch")])
+    else:
+        files = [path]
+
+    def sheets():                   # read one at a time: only one sheet's text is held at once
+        for f in files:
+            try:
+                yield shown(str(f)), read_text(f)
+            except Unreadable as e:
+                yield shown(str(f)), e
+    return build_patch(sheets())
 
 
 def loads(text: str, filename: str = "<string>") -> Patch:
@@ -396,84 +438,251 @@ def loads(text: str, filename: str = "<string>") -> Patch:
 
 
 def build_patch(sheets) -> Patch:
-    """A patch from ``[(filename, yaml_text_or_dict), ...]``; raises :class:`PatchError`."""
+    """A patch from ``[(filename, yaml_text_or_dict), ...]``; raises :class:`PatchError`.
+
+    Every problem of every sheet is collected.  The error's ``patch`` is the
+    part of the patch that the later checks can still be trusted on (see
+    :func:`_checkable`), or None.
+    """
     problems: list[Problem] = []
     nets: dict[str, Net] = {n: Net(n, "reference" if v else "ground", "V", 1.0) for n, v in BUILTIN_NETS.items()}
     blocks: dict[str, Block] = {}
-    card_set = None
-    titles = []
+    sound: set[str] = set()         # blocks read without a problem
+    taint: set[str] = set()         # every name a block or net that could not be read may have meant
+    lost = False                    # a sheet, or a part of one, could not be read at all
+    card_set = card_set_at = None
+    titles, files = [], []
+    budget, n_blocks, full = MAX_PATCH_NODES, 0, False
     for filename, doc in sheets:
+        files.append(filename)
+        if isinstance(doc, Unreadable):
+            problems.append(Problem(filename, doc.line, None, str(doc)))
+            lost = True
+            continue
         if isinstance(doc, str):
             try:
-                doc = _parse_yaml(doc, filename)
+                doc, used = _parse_yaml(doc, filename, budget)
             except PatchError as e:
                 problems.extend(e.problems)
+                lost = True
                 continue
+            budget -= used
         if doc is None:
-            problems.append(Problem(filename, None, None, "empty sheet"))
+            problems.append(Problem(filename, 1, None, "empty sheet"))
             continue
         if not isinstance(doc, dict):
             problems.append(Problem(filename, getattr(doc, "line", 1), None,
                                     "a sheet is a mapping with 'nets' and 'blocks'"))
+            lost = True
             continue
-        line_of = getattr(doc, "key_lines", {}).get
+        key_lines = getattr(doc, "key_lines", {})
+        line_of = lambda key: key_lines.get(key, getattr(doc, "line", 1))   # noqa: E731
+        texts = getattr(doc, "texts", {})
         for key in doc:
             if key not in _SHEET_KEYS:
                 problems.append(Problem(filename, line_of(key), None,
-                                        f"unknown sheet key {key!r}{_suggest(key, _SHEET_KEYS)}"))
-        sheet = str(doc.get("sheet", Path(filename).stem))
-        if doc.get("title"):
-            titles.append(str(doc["title"]))
-        if doc.get("card_set") is not None:
-            cs = str(doc["card_set"])
+                                        f"unknown sheet key {_brief(key)}{_suggest(key, _SHEET_KEYS)}"))
+        sheet = _name(doc.get("sheet"), texts.get("sheet"), "sheet", problems, (filename, line_of("sheet"), None),
+                      "sheet is the sheet's number or name, such as '3.4'")
+        if sheet is None or sheet is _BAD:
+            sheet = Path(filename).stem
+        title = _text_of(doc.get("title"), texts.get("title"))
+        if title is _BAD:
+            problems.append(Problem(filename, line_of("title"), None, "title is one line of text"))
+        elif title:
+            titles.append(title)
+        cs = _name(doc.get("card_set"), texts.get("card_set"), "card_set", problems,
+                   (filename, line_of("card_set"), None), "card_set names a card set, such as 'cg29'")
+        if cs is not None and cs is not _BAD:
             if card_set is not None and cs != card_set:
                 problems.append(Problem(filename, line_of("card_set"), None,
-                                        f"card_set {cs!r} differs from {card_set!r} of another sheet"))
-            card_set = cs
-        constants = _read_constants(doc.get("constants") or {}, filename, line_of("constants"), problems)
-        _read_nets(doc.get("nets") or {}, filename, nets, problems, constants)
-        raw_blocks = doc.get("blocks") or []
+                                        f"card_set {_brief(cs)} differs from {_brief(card_set)} of another sheet"))
+            else:
+                problem = _card_set_problem(cs)
+                if problem:
+                    problems.append(Problem(filename, line_of("card_set"), None, problem))
+                card_set, card_set_at = cs, (filename, line_of("card_set"))
+        constants = _read_constants(_or_empty(doc, "constants"), filename, line_of("constants"), problems)
+        _read_nets(_or_empty(doc, "nets"), filename, nets, problems, constants, taint)
+        raw_blocks = doc.get("blocks")
+        if raw_blocks is None:
+            raw_blocks = []
         if not isinstance(raw_blocks, list):
             problems.append(Problem(filename, line_of("blocks"), None, "'blocks' must be a list"))
+            lost = True
             raw_blocks = []
-        for raw in raw_blocks:
-            b = _read_block(raw, filename, sheet, problems, constants)
-            if b is None:
-                continue
-            if b.name in blocks:
+        item_lines = getattr(raw_blocks, "item_lines", None)
+        for i, raw in enumerate(raw_blocks):
+            if n_blocks == MAX_BLOCKS:
+                if not full:
+                    problems.append(Problem(filename, item_lines[i] if item_lines else line_of("blocks"), None,
+                                            f"more than {MAX_BLOCKS:,} blocks: the limit of a patch; "
+                                            "the blocks from here on are not read"))
+                full = lost = True
+                break
+            n_blocks += 1
+            n0 = len(problems)
+            b = _read_block(raw, filename, sheet, problems, constants,
+                            item_lines[i] if item_lines else line_of("blocks"))
+            if b is not None and b.name in blocks:
                 other = blocks[b.name]
                 problems.append(Problem(filename, b.line, b.name,
                                         f"block name used twice (also at {other.where})"))
-                continue
-            blocks[b.name] = b
-    _undeclared_nets(blocks, nets)
+            elif b is not None:
+                blocks[b.name] = b
+            if len(problems) > n0:
+                taint |= _strings(raw)
+            else:
+                sound.add(b.name)
     if problems:
-        raise PatchError(problems)
-    return Patch(nets=nets, blocks=blocks, files=[f for f, _ in sheets], card_set=card_set,
-                 title="; ".join(titles))
+        err = PatchError(problems)
+        err.patch = _checkable(nets, blocks, sound, taint, lost, files=files, card_set=card_set,
+                               card_set_at=card_set_at, title="; ".join(titles))
+        raise err
+    _undeclared_nets(blocks, nets)
+    return Patch(nets=nets, blocks=blocks, files=files, card_set=card_set, title="; ".join(titles),
+                 card_set_at=card_set_at)
+
+
+def _checkable(nets, blocks, sound, taint, lost, **patch) -> Patch:
+    """The part of a patch with problems that later checks (the graph passes, the cards) can trust.
+
+    Its blocks are those read without a problem.  A net that may be driven
+    by what could not be read (a refused block names it, a net declaration
+    of its name failed, or a whole sheet is unread) is not read by them
+    here, and a servo that may be such a block is not named: so the graph
+    passes find no unknown net, open input or missing servo that follows
+    from a problem already reported.  ``partial`` says that something is
+    missing, so that a check needing the whole patch is not made.
+    """
+    keep = {n: b for n, b in blocks.items() if n in sound}
+    driven = {net for b in keep.values() for net in b.outs.values()}
+
+    def unsure(net):
+        return net not in driven and net not in BUILTIN_NETS and (lost or net in taint)
+    out = {}
+    for name, b in keep.items():
+        sums = {port: [(n, g) for n, g in terms if not unsure(n)] for port, terms in b.sums.items()}
+        servo = None if b.servo is not None and b.servo not in keep and (lost or b.servo in taint) else b.servo
+        out[name] = replace(b, sums={p: t for p, t in sums.items() if t},
+                            nets={p: n for p, n in b.nets.items() if not unsure(n)}, servo=servo)
+    nets = dict(nets)
+    _undeclared_nets(out, nets)
+    return Patch(nets=nets, blocks=out, partial=bool(lost or taint or len(keep) < len(blocks)), **patch)
+
+
+def _strings(raw) -> set:
+    """Every string in a raw block, keys and plain scalars' texts too: what it may name."""
+    out, stack, seen = set(), [raw], set()
+    while stack:
+        x = stack.pop()
+        if isinstance(x, str):
+            out.add(x)
+        elif isinstance(x, (dict, list)) and id(x) not in seen:
+            seen.add(id(x))
+            out.update(getattr(x, "texts", {}).values())
+            if isinstance(x, dict):
+                out.update(k for k in x if isinstance(k, str))
+                stack.extend(x.values())
+            else:
+                stack.extend(x)
+        elif isinstance(x, (int, float)) and not isinstance(x, bool):
+            out.add(str(x))
+    return out
+
+
+def _card_set_problem(name: str) -> str | None:
+    """Why a sheet's ``card_set`` cannot be found, or None."""
+    from .cards import CardError, _find
+    try:
+        _find(name)
+    except CardError as e:
+        return f"card_set: {e}".replace(" (use path= for a file)", "")
+    return None
+
+
+def _or_empty(doc, key):
+    value = doc.get(key)
+    return {} if value is None else value
+
+
+def _brief(value, width: int = 100) -> str:
+    """``repr(value)`` cut to about ``width`` characters, for a message."""
+    r = repr(value)
+    return r if len(r) <= width else r[:width - 3] + "..."
+
+
+_BAD = object()     # a name where a list or mapping stands
+
+
+def _text_of(value, text=None):
+    """A scalar as the text it is written as: a plain YAML scalar's own text (``off``, ``1.50``,
+    ``null``), a string as it is; None if absent or empty; ``_BAD`` for a list or mapping."""
+    if text is not None:
+        return text or None
+    if value is None or isinstance(value, str):
+        return value or None
+    if isinstance(value, (bool, int, float)):       # a sheet given as a dict
+        return str(value)
+    return _BAD
+
+
+def _name(value, text, what, problems, where, not_a_name=None):
+    """A block, net, servo or card set name as written (``off`` is "off"), checked; None if absent.
+
+    A list or mapping (``not_a_name`` says what is wanted), a name longer
+    than :data:`MAX_NAME` or with a character that cannot be printed (a
+    newline would forge a line of the problem list) is a problem, and
+    ``_BAD`` is returned.
+    """
+    name = _text_of(value, text)
+    if name is _BAD:
+        problems.append(Problem(*where, not_a_name or f"{what} is a name, not {_brief(value)}"))
+    elif name is not None and len(name) > MAX_NAME:
+        problems.append(Problem(*where, f"{what} {_brief(name)} is {len(name):,} characters long: "
+                                        f"more than the limit of {MAX_NAME} a name"))
+        name = _BAD
+    elif name is not None and not name.isprintable():
+        problems.append(Problem(*where, f"{what} {_brief(name)} has a character that cannot be printed "
+                                        "(a newline, tab or control character)"))
+        name = _BAD
+    return name
 
 
 def _suggest(word, choices) -> str:
-    close = difflib.get_close_matches(str(word), list(choices), n=1)
+    if not isinstance(word, str) or len(word) > 64:
+        return ""
+    close = difflib.get_close_matches(word, list(choices), n=1)
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
 def _number(value, what, problems, where, constants=None) -> float | None:
-    """A number, or an exact expression of the sheet's constants (a string), as a double."""
+    """A number, or an exact expression of the sheet's constants (a string), as a double.
+
+    An integer of more than :data:`~arrow_analog.safeyaml.MAX_INT_DIGITS`
+    digits, or a number that is not finite (``.nan``, ``.inf``, ``1e400``), is
+    a problem.
+    """
+    if isinstance(value, LongInt) or (isinstance(value, int) and not isinstance(value, bool)
+                                      and abs(value) >= 10 ** MAX_INT_DIGITS):
+        digits = value.digits if isinstance(value, LongInt) else len(str(abs(value)))
+        problems.append(Problem(*where, f"{what}: an integer of {digits:,} digits: more than the limit of "
+                                        f"{MAX_INT_DIGITS} digits"))
+        return None
     if isinstance(value, str):
         try:
             value = float(parse_ratio(value, constants))
         except ValueError as e:
-            problems.append(Problem(*where, f"{what}: {value!r}: {e}"))
+            problems.append(Problem(*where, f"{what}: {_brief(value)}: {e}"))
             return None
         except OverflowError:
-            problems.append(Problem(*where, f"{what}: {value!r} is too large for a double"))
+            problems.append(Problem(*where, f"{what}: {_brief(value)} is too large for a double"))
             return None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        problems.append(Problem(*where, f"{what} must be a number, not {value!r}"))
+        problems.append(Problem(*where, f"{what} must be a number, not {_brief(value)}"))
         return None
     if not math.isfinite(value):
-        problems.append(Problem(*where, f"{what} must be finite"))
+        problems.append(Problem(*where, f"{what} must be finite, not {value}"))
         return None
     return float(value)
 
@@ -485,76 +694,104 @@ def _read_constants(raw, filename, line, problems) -> dict:
         problems.append(Problem(filename, line, None, "'constants' must be a mapping of NAME: number"))
         return constants
     for name, value in raw.items():
-        where = (filename, getattr(raw, "key_lines", {}).get(name, line), f"constant {name}")
+        where = (filename, getattr(raw, "key_lines", {}).get(name, line), f"constant {shown(_cut(name))}")
         if not _CONSTANT_NAME.fullmatch(name) or name == "x":
             problems.append(Problem(*where, "a constant's name is a letter or _ then letters, digits "
                                             "or _ (and not x, the times sign)"))
             continue
+        if isinstance(value, LongInt):
+            problems.append(Problem(*where, f"an integer of {value.digits:,} digits: more than the limit of "
+                                            f"{MAX_INT_DIGITS} digits"))
+            continue
         if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-            problems.append(Problem(*where, f"must be a number or an expression, not {value!r}"))
+            problems.append(Problem(*where, f"must be a number or an expression, not {_brief(value)}"))
+            continue
+        if isinstance(value, float) and not math.isfinite(value):
+            problems.append(Problem(*where, f"must be finite, not {value}"))
             continue
         try:
             # a YAML number is read as the decimal it is written as, like one inside an expression
             exact = parse_ratio(value if isinstance(value, str) else repr(value), constants)
             float(exact)
         except ValueError as e:
-            problems.append(Problem(*where, f"{value!r}: {e}"))
+            problems.append(Problem(*where, f"{_brief(value)}: {e}"))
             continue
         except OverflowError:
-            problems.append(Problem(*where, f"{value!r} is too large for a double"))
+            problems.append(Problem(*where, f"{_brief(value)} is too large for a double"))
             continue
         constants[name] = exact
     return constants
 
 
-def _read_nets(raw, filename, nets, problems, constants=None):
+def _cut(text: str, width: int = 60) -> str:
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
+def _read_nets(raw, filename, nets, problems, constants=None, failed=None):
+    """A sheet's ``nets:``; the name of each declaration that fails goes into ``failed``."""
+    failed = set() if failed is None else failed
     if not isinstance(raw, dict):
         problems.append(Problem(filename, getattr(raw, "line", None), None, "'nets' must be a mapping"))
         return
     for name, spec in raw.items():
         line = raw.key_lines.get(name) if hasattr(raw, "key_lines") else None
-        where = (filename, line, f"net {name}")
-        if name in BUILTIN_NETS:
-            problems.append(Problem(*where, "is a built-in net (the reference or ground)"))
-            continue
-        if isinstance(spec, (int, float)) and not isinstance(spec, bool):
-            spec = {"scale": spec}
-        if not isinstance(spec, dict):
-            problems.append(Problem(*where, "a net is {quantity, unit, scale}"))
-            continue
-        for k in spec:
-            if k not in _NET_KEYS:
-                problems.append(Problem(*where, f"unknown net key {k!r}{_suggest(k, _NET_KEYS)}"))
-        in_name = spec.get("scale_in_name", True)
-        if not isinstance(in_name, bool):
-            problems.append(Problem(*where, f"scale_in_name is true or false, not {in_name!r}"))
-            continue
-        named = named_scale(name)
-        if not in_name and named is None:
-            problems.append(Problem(*where, "scale_in_name: false, but the name gives no scale"))
-            continue
-        if "scale" not in spec:
-            scale = named if in_name and named is not None else 1.0
-        else:
-            scale = _number(spec["scale"], "scale", problems, where, constants)
-            if scale is None:
-                continue
-        if scale == 0.0:
-            problems.append(Problem(*where, "scale must not be zero (volts per unit)"))
-            continue
-        if in_name and named is not None and not _scales_agree(scale, named):
-            problems.append(Problem(*where, f"the name gives {named:.10g} V per unit but scale: is "
-                                            f"{scale:.10g}; correct one, or say scale_in_name: false "
-                                            "if the name is only a label"))
-            continue
-        net = Net(name, str(spec.get("quantity", name)), str(spec.get("unit", "V")), scale, filename, line)
-        old = nets.get(name)
-        if old is not None:
-            if (old.scale, old.unit, old.quantity) != (net.scale, net.unit, net.quantity):
-                problems.append(Problem(*where, f"declared differently at {old.file}:{old.line} "
-                                                f"({old.scale:g} V per {old.unit} vs {net.scale:g} V per {net.unit})"))
-            continue
-        nets[name] = net
+        where = (filename, line, f"net {shown(_cut(name))}")
+        n0 = len(problems)
+        _read_net(name, spec, where, filename, line, nets, problems, constants)
+        if len(problems) > n0:
+            failed.add(name)
+
+
+def _read_net(name, spec, where, filename, line, nets, problems, constants):
+    if _name(name, None, "the net's name", problems, where) is _BAD:
+        return
+    if name in BUILTIN_NETS:
+        problems.append(Problem(*where, "is a built-in net (the reference or ground)"))
+        return
+    if isinstance(spec, (int, float)) and not isinstance(spec, bool):
+        spec = {"scale": spec}
+    if not isinstance(spec, dict):
+        problems.append(Problem(*where, "a net is {quantity, unit, scale}"))
+        return
+    for k in spec:
+        if k not in _NET_KEYS:
+            problems.append(Problem(*where, f"unknown net key {_brief(k)}{_suggest(k, _NET_KEYS)}"))
+    in_name = spec.get("scale_in_name", True)
+    if not isinstance(in_name, bool):
+        problems.append(Problem(*where, f"scale_in_name is true or false, not {_brief(in_name)}"))
+        return
+    named = named_scale(name)
+    if not in_name and named is None:
+        problems.append(Problem(*where, "scale_in_name: false, but the name gives no scale"))
+        return
+    if "scale" not in spec:
+        scale = named if in_name and named is not None else 1.0
+    else:
+        scale = _number(spec["scale"], "scale", problems, where, constants)
+        if scale is None:
+            return
+    if scale == 0.0:
+        problems.append(Problem(*where, "scale must not be zero (volts per unit)"))
+        return
+    if in_name and named is not None and not _scales_agree(scale, named):
+        problems.append(Problem(*where, f"the name gives {named:.10g} V per unit but scale: is "
+                                        f"{scale:.10g}; correct one, or say scale_in_name: false "
+                                        "if the name is only a label"))
+        return
+    texts = getattr(spec, "texts", {})
+    quantity = _text_of(spec.get("quantity", name), texts.get("quantity"))
+    unit = _text_of(spec.get("unit", "V"), texts.get("unit"))
+    if quantity is _BAD or unit is _BAD:
+        problems.append(Problem(*where, "a net's quantity and unit are text"))
+        return
+    net = Net(name, quantity or "", unit or "", scale, filename, line)
+    old = nets.get(name)
+    if old is not None:
+        if (old.scale, old.unit, old.quantity) != (net.scale, net.unit, net.quantity):
+            problems.append(Problem(*where, f"declared differently at {old.file}:{old.line} "
+                                            f"({old.scale:g} V per {old.unit} vs {net.scale:g} V per {net.unit})"))
+        return
+    nets[name] = net
 
 
 def _undeclared_nets(blocks, nets):
@@ -574,25 +811,32 @@ def _undeclared_nets(blocks, nets):
                 nets[net] = Net(net, net, "V", named_scale(net) or 1.0, b.file, b.line, declared=False)
 
 
-def _read_block(raw, filename, sheet, problems, constants=None) -> Block | None:
-    line = getattr(raw, "line", None)
+def _read_block(raw, filename, sheet, problems, constants=None, line=None) -> Block | None:
+    """One block; None if it has no name or kind (each problem is added to ``problems``)."""
+    line = getattr(raw, "line", None) or line
     if not isinstance(raw, dict):
         problems.append(Problem(filename, line, None, "a block is a mapping with name and kind"))
         return None
-    name = raw.get("name")
-    if name is None or not isinstance(name, (str, int)) or isinstance(name, bool):
+    texts = getattr(raw, "texts", {})
+    name = _name(raw.get("name"), texts.get("name"), "the block's name", problems, (filename, line, None),
+                 f"a block's name is one name, not {_brief(raw.get('name'))}")
+    if name is _BAD:
+        return None
+    if name is None:
         problems.append(Problem(filename, line, None, "block has no name"))
         return None
-    name = str(name)
-    kind_name = raw.get("kind")
+    kind_name = _text_of(raw.get("kind"), texts.get("kind"))
     if kind_name not in KINDS:
         problems.append(Problem(filename, line, name,
-                                f"unknown kind {kind_name!r}{_suggest(kind_name, KINDS)}"
-                                if kind_name is not None else "block has no kind"))
+                                "block has no kind" if kind_name is None else
+                                f"kind is the name of a kind such as 'summer', not {_brief(raw.get('kind'))}"
+                                if kind_name is _BAD else
+                                f"unknown kind {_brief(kind_name)}{_suggest(kind_name, KINDS)}"))
         return None
     kind = KINDS[kind_name]
+    source = _text_of(raw.get("source"), texts.get("source"))
     b = Block(name=name, kind=kind, file=filename, line=line, sheet=sheet,
-              source=str(raw.get("source", "")))
+              source=str(raw["source"]) if source is _BAD else source or "")
     where = (filename, line, name)
     key_line = getattr(raw, "key_lines", {}).get
     allowed = (_COMMON_KEYS | {p.name for p in kind.inputs} | {p.name for p in kind.outputs}
@@ -600,7 +844,7 @@ def _read_block(raw, filename, sheet, problems, constants=None) -> Block | None:
     for key in raw:
         if key not in allowed:
             problems.append(Problem(filename, key_line(key, line), name,
-                                    f"{kind.name} has no {key!r}{_suggest(key, allowed)}"))
+                                    f"{kind.name} has no {_brief(key)}{_suggest(key, allowed)}"))
     # parameters first: R-to-gain needs rf and c
     for p in kind.params:
         value = raw.get(p.name, p.default)
@@ -617,6 +861,7 @@ def _read_block(raw, filename, sheet, problems, constants=None) -> Block | None:
         b.params[p.name] = v
     for port in kind.inputs:
         value = raw.get(port.name)
+        port_where = (filename, key_line(port.name, line), name)
         if value is None:
             if port.required and port.kind == "servo":
                 problems.append(Problem(*where, f"a {kind.name} must be on a servo shaft (servo: NAME)"))
@@ -624,25 +869,29 @@ def _read_block(raw, filename, sheet, problems, constants=None) -> Block | None:
                 problems.append(Problem(*where, f"input {port.name!r} is not connected ({port.doc})"))
             continue
         if port.kind == "sum":
-            terms = _read_sum(value, kind, b.params, problems, (filename, key_line(port.name, line), name),
-                              constants)
+            terms = _read_sum(value, kind, b.params, problems, port_where, constants, texts.get(port.name))
             if terms is not None:
                 b.sums[port.name] = terms
+            continue
+        net = _name(value, texts.get(port.name), port.name if port.kind == "servo" else f"input {port.name!r}",
+                    problems, port_where,
+                    f"{port.name} names one servo block" if port.kind == "servo" else
+                    f"input {port.name!r} takes one net name")
+        if net is _BAD:
+            continue
+        if net is None:
+            problems.append(Problem(*port_where, f"input {port.name!r} names no net"))
         elif port.kind == "servo":
-            b.servo = str(value)
+            b.servo = net
         else:
-            if not isinstance(value, (str, int, float)) or isinstance(value, bool):
-                problems.append(Problem(*where, f"input {port.name!r} takes one net name"))
-                continue
-            b.nets[port.name] = str(value)
+            b.nets[port.name] = net
     for port in kind.outputs:
-        value = raw.get(port.name)
-        if value is None:
+        net = _name(raw.get(port.name), texts.get(port.name), f"output {port.name!r}", problems,
+                    (filename, key_line(port.name, line), name), f"output {port.name!r} takes one net name")
+        if net is None:
             problems.append(Problem(*where, f"output {port.name!r} names no net"))
-        elif not isinstance(value, (str, int, float)) or isinstance(value, bool):
-            problems.append(Problem(*where, f"output {port.name!r} takes one net name"))
-        else:
-            b.outs[port.name] = str(value)
+        elif net is not _BAD:
+            b.outs[port.name] = net
     for opt in kind.options:
         if opt in raw:
             b.options[opt] = raw[opt]
@@ -650,37 +899,49 @@ def _read_block(raw, filename, sheet, problems, constants=None) -> Block | None:
     return b
 
 
-def _read_sum(value, kind, params, problems, where, constants=None):
+def _read_sum(value, kind, params, problems, where, constants=None, text=None):
     """``{net: gain | {R: MΩ} | {gain: g}}`` or a list of ``[net, gain]`` → [(net, gain)].
 
     A problem with one term names that term's own line (one resistor a line).
     """
-    if isinstance(value, (str, int, float)) and not isinstance(value, bool):
-        value = {str(value): 1.0}
     lines = {}
+    if not isinstance(value, (dict, list)):
+        net = _name(value, text, "input", problems, where)
+        if net is None:
+            problems.append(Problem(*where, "no inputs"))
+        if net is None or net is _BAD:
+            return None
+        value = {net: 1.0}
     if isinstance(value, list):
         items = []
-        for item in value:
+        item_lines = getattr(value, "item_lines", None)
+        for i, item in enumerate(value):
+            at = (where[0], item_lines[i] if item_lines else where[1], where[2])
             if isinstance(item, list) and len(item) == 2:
-                items.append((str(item[0]), item[1]))
+                net = _name(item[0], getattr(item, "texts", {}).get(0), "input", problems, at,
+                            f"an input term is [net, gain], not {_brief(item)}")
+                if net is None:
+                    problems.append(Problem(*at, f"an input term is [net, gain], not {_brief(item)}"))
+                elif net is not _BAD:
+                    items.append((net, item[1], at[1]))
             else:
-                problems.append(Problem(*where, f"an input term is [net, gain], not {item!r}"))
+                problems.append(Problem(*at, f"an input term is [net, gain], not {_brief(item)}"))
         value = items
-    elif isinstance(value, dict):
-        lines = getattr(value, "key_lines", {})
-        value = list(value.items())
     else:
-        problems.append(Problem(*where, "inputs are {net: gain} or {net: {R: megohms}}"))
-        return None
+        key_lines = getattr(value, "key_lines", {})
+        items = []
+        for net, g in value.items():
+            at = (where[0], key_lines.get(net, where[1]), where[2])
+            if _name(net, None, "input", problems, at) is not _BAD:
+                items.append((net, g, at[1]))
+        value = items
     if not value:
         problems.append(Problem(*where, "no inputs"))
         return None
     per_r = kind.resistor_numerator(params)
     terms = []
-    whole = where
-    for net, g in value:
-        net = str(net)
-        where = (whole[0], lines.get(net, whole[1]), whole[2])
+    for net, g, line in value:
+        where = (where[0], line, where[2])
         if isinstance(g, dict):
             extra = set(g) - {"R", "gain"}
             if extra or len(g) != 1:
@@ -709,4 +970,4 @@ def _check_options(b: Block, raw, problems):
 
 
 __all__ = ["Problem", "PatchError", "Net", "Block", "Patch", "load_patch", "loads", "build_patch",
-           "LinedSafeLoader", "MACHINE_UNIT"]
+           "LinedSafeLoader", "MACHINE_UNIT", "MAX_SHEETS", "MAX_BLOCKS", "MAX_PATCH_NODES", "MAX_NAME"]
