@@ -248,6 +248,18 @@ def _servo_states(b):
     return [0.0, 0.0] if b.params.get("wn", 0.0) > 0.0 else []
 
 
+def _servo_check(b):
+    lo, hi = b.params.get("lo"), b.params.get("hi")
+    if lo is not None and hi is not None and lo > hi:
+        yield f"the shaft stops are inverted: lo = {lo:g} V is above hi = {hi:g} V"
+
+
+def _limiter_check(b):
+    lo, hi = b.params.get("lo"), b.params.get("hi")
+    if lo is not None and hi is not None and lo > hi:
+        yield f"the limits are inverted: lo = {lo:g} V is above hi = {hi:g} V"
+
+
 def _loaded(b, par, p0, ctx, kind):
     """β = load / r_pot of a pot or card (inf: ideal), the load found from the patch when not given."""
     r_pot = par[p0 + kind.slot("r_pot")]
@@ -287,6 +299,8 @@ def _card_check(b):
                  for s in (taps, values))
         if not ok:
             yield "taps and values must be lists of numbers"
+        elif not all(math.isfinite(x) for x in taps + values):
+            yield "taps and values must be finite numbers (not .nan or .inf)"
         elif len(taps) != len(values) or len(taps) < 2:
             yield f"taps ({len(taps)}) and values ({len(values)}) must be lists of the same length, at least 2"
         elif any(b2 <= a2 for a2, b2 in zip(taps, taps[1:])):
@@ -426,7 +440,7 @@ KINDS: dict[str, Kind] = {
                 Param("lo", -MACHINE_UNIT, "lower shaft stop, V"),
                 Param("hi", MACHINE_UNIT, "upper shaft stop, V"),
             ),
-            drives_shaft=True, states=_servo_states,
+            drives_shaft=True, states=_servo_states, check=_servo_check,
             doc="Pots, cards, multipliers and resolvers are ganged on a servo by\n"
                 "naming it in their servo port.  Not inverting.",
         ),
@@ -458,6 +472,7 @@ KINDS: dict[str, Kind] = {
             "E_o = min(max(E_i, lo), hi)",
             (Port("in", "net", "input"),), _OUT,
             (Param("lo", -MACHINE_UNIT, "lower limit, V"), Param("hi", MACHINE_UNIT, "upper limit, V")),
+            check=_limiter_check,
         ),
         Kind(
             "deadzone", DEADZONE, "dead zone",
