@@ -42,11 +42,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import math
+
 import numpy as np
 import yaml
 
 from .errors import AnalogError
 from .resources import data_path
+from .safeyaml import MAX_INT_DIGITS, LinedSafeLoader, LongInt, Unreadable, read_text, shown
 
 __all__ = ["Card", "CardError", "Erratum", "load_cards", "parse_value", "parse_scale",
            "card_summary", "errata_path", "MACH_TAPS", "ALTITUDE_TAPS_FT",
@@ -279,20 +282,56 @@ class Card:
 # loading
 # ---------------------------------------------------------------------------------------
 def _show(path: Path) -> str:
+    """A card file's name as a message shows it: relative to the working folder, unprintable characters escaped."""
     try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
+        return shown(str(path.resolve().relative_to(Path.cwd().resolve())))
+    except (ValueError, OSError, RuntimeError):
+        return shown(str(path))
+
+
+class _CardLoader(LinedSafeLoader):
+    """The sheets' loader (:mod:`arrow_analog.safeyaml`: a regular file, 4 MB, 100,000 nodes, 50 levels),
+    and a card file's numbers are finite and of at most 15 digits: every one of them is read as a number."""
+
+    def construct_yaml_float(self, node):
+        value = super().construct_yaml_float(node)
+        if not math.isfinite(value):
+            raise yaml.constructor.ConstructorError(
+                None, None, f"{node.value!r} is not a finite number", node.start_mark)
+        return value
+
+    def construct_yaml_int(self, node):
+        value = super().construct_yaml_int(node)
+        if isinstance(value, LongInt):
+            raise yaml.constructor.ConstructorError(
+                None, None, f"an integer of {value.digits:,} digits: more than the limit of {MAX_INT_DIGITS}",
+                node.start_mark)
+        return value
+
+
+_CardLoader.add_constructor("tag:yaml.org,2002:float", _CardLoader.construct_yaml_float)
+_CardLoader.add_constructor("tag:yaml.org,2002:int", _CardLoader.construct_yaml_int)
 
 
 def _read_yaml(path: Path):
+    where = _show(path)
     try:
-        with open(path, encoding="utf-8") as fh:
-            return yaml.safe_load(fh)
+        text = read_text(path)
+    except Unreadable as exc:
+        raise CardError(f"{where}: {exc}" if exc.line is None else f"{where}: line {exc.line}: {exc}") from None
+    loader = None
+    try:
+        loader = _CardLoader(text)
+        return loader.get_single_data()
     except yaml.YAMLError as exc:
-        raise CardError(f"{_show(path)}: not valid YAML: {exc}") from None
-    except OSError as exc:
-        raise CardError(f"{_show(path)}: cannot read: {exc.strerror}") from None
+        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+        at = f" line {mark.line + 1}:" if mark is not None else ""
+        what = (": ".join(shown(str(part)) for part in (exc.context, exc.problem) if part)
+                if isinstance(exc, yaml.MarkedYAMLError) else shown(str(exc)))
+        raise CardError(f"{where}: not valid YAML:{at} {what}") from None
+    finally:
+        if loader is not None:
+            loader.dispose()
 
 
 def _find(card_set: str) -> Path:
