@@ -173,19 +173,78 @@ def _print_table(rec, nets):
 
 
 def cmd_check(args) -> int:
-    from .graph import patch_graph, validate
-    from .netlist import PatchError, load_patch
-    from .program import compile_patch
+    """Every problem of every stage reached, in one run: the loader's (every sheet), the graph
+    passes', then the compiler's (cards, tables).  A later stage looks only at what an earlier one
+    could read (``PatchError.patch``), so that nothing is reported that only follows from a problem
+    already reported."""
+    from .cards import CardError, load_cards
+    from .graph import PASSES, check_highgain_in_loop, patch_graph
+    from .netlist import PatchError, Problem, load_patch
+    from .program import Context, compile_patch
+    from .safeyaml import shown
 
+    def card_problem(patch, e):
+        file, line = patch.card_set_at or (patch.files[0] if patch.files else "<patch>", None)
+        return Problem(file, line, None, f"card set {patch.card_set or 'cg29'!r}: {e}")
+
+    def table_problems(patch):
+        """The compiler's problems of each block's table (a card's card, an input's points) that
+        can be found on the part of the patch that was read."""
+        found = []
+        cards = None
+        if any("card" in b.options for b in patch.blocks.values()):
+            try:
+                cards = load_cards(patch.card_set or "cg29")
+            except CardError as e:
+                if not any((p.file, p.line) == patch.card_set_at for p in problems):
+                    found.append(card_problem(patch, e))
+                return found
+        nets = list(patch.nets)
+        ctx = Context(patch, {n: i for i, n in enumerate(nets)}, cards, {})
+        for b in patch.blocks.values():
+            if not b.kind.table:
+                continue
+            on_shaft = any(port.kind == "servo" for port in b.kind.inputs)
+            servo = patch.blocks.get(b.servo) if b.servo is not None else None
+            if on_shaft and (servo is None or not servo.kind.drives_shaft):
+                continue
+            try:
+                b.kind.table(b, ctx)
+            except ValueError as e:
+                found.append(Problem(b.file, b.line, b.name, str(e)))
+        return found
+
+    problems, prog = [], None
     try:
         patch = load_patch(_patch_path(args.patch))
-        validate(patch_graph(patch))
-        prog = compile_patch(patch)
     except PatchError as e:
-        print(f"{args.patch}: {len(e.problems)} problem(s)")
-        print(e)
+        problems.extend(e.problems)
+        patch = getattr(e, "patch", None)
+    if patch is not None:
+        graph_problems = []
+        g = patch_graph(patch)
+        for check in PASSES:
+            if check is check_highgain_in_loop and patch.partial:
+                continue                # the loop it needs may run through what was not read
+            try:
+                check(g)
+            except PatchError as e:
+                graph_problems.extend(e.problems)
+        problems.extend(graph_problems)
+        if not problems:
+            try:
+                prog = compile_patch(patch)
+            except PatchError as e:
+                problems.extend(e.problems)
+            except CardError as e:
+                problems.append(card_problem(patch, e))
+        else:
+            problems.extend(table_problems(patch))
+    if problems:
+        print(f"{shown(args.patch)}: {len(problems)} problem(s)")
+        print("\n".join(str(p) for p in problems))
         return 1
-    print(f"{args.patch}: clean: {len(patch.blocks)} blocks on {len(patch.files)} sheet(s), "
+    print(f"{shown(args.patch)}: clean: {len(patch.blocks)} blocks on {len(patch.files)} sheet(s), "
           f"{len(prog.net_names)} nets, {prog.n_states} states, {len(prog.loops)} high-gain loop(s)")
     if not args.static:
         return 0
