@@ -80,6 +80,24 @@ arrow_analog.errors.PatchError: <string>:1: A1: input +ref: R: '4.4/K_CN': 'K_CN
 Every problem found is collected (not just the first) and raised together
 as a :class:`PatchError` whose lines read ``file:line: element: message``.
 
+**Names as written.**  Where a name goes (a block's name, a port's net, a
+servo, an input term's net, a net's declaration, ``sheet``, ``card_set``), a
+plain YAML scalar is the text it is written as: ``off``, ``no``, ``yes``,
+``null``, ``1`` and ``1.50`` stay those strings, where YAML 1.1 would make
+them booleans, None or numbers.  It is decided here, not by a resolver:
+:class:`LinedSafeLoader` keeps each plain scalar's text beside its value, and
+the reader of a name takes the text, the reader of a number or a flag the
+value (``scale_in_name: no`` is still false).  A resolver could not tell the
+two positions apart.
+
+**Bounded.**  A sheet is read within the limits of
+:mod:`arrow_analog.safeyaml` (a regular file of at most 4 MB; 100,000 YAML
+nodes, aliases expanded; 50 levels), and a patch within these:
+:data:`MAX_SHEETS` sheets in a folder, :data:`MAX_BLOCKS` blocks,
+:data:`MAX_PATCH_NODES` nodes over its sheets, names of :data:`MAX_NAME`
+characters.  A number is an integer of at most 15 digits or a finite float;
+an expression has at most :data:`MAX_TOKENS` tokens.
+
 >>> p = loads('''
 ... blocks:
 ...   - {name: P1, kind: pot, in: +ref, k: 0.25, out: x}
@@ -387,7 +405,7 @@ MAX_SHEETS = 200
 #: the most blocks in a patch (the Arrow has 205, the benchmark 300)
 MAX_BLOCKS = 20_000
 #: the most YAML nodes over all of a patch's sheets, aliases expanded (each sheet's own limit is
-#: :data:`arrow_analog.safeyaml.MAX_NODES`; the Arrow's 13 sheets have 4,354 together)
+#: :data:`arrow_analog.safeyaml.MAX_NODES`; the Arrow's 13 sheets have 4,356 together)
 MAX_PATCH_NODES = 500_000
 #: the longest block or net name, characters
 MAX_NAME = 200
@@ -503,7 +521,7 @@ def build_patch(sheets) -> Patch:
                     problems.append(Problem(filename, line_of("card_set"), None, problem))
                 card_set, card_set_at = cs, (filename, line_of("card_set"))
         constants = _read_constants(_or_empty(doc, "constants"), filename, line_of("constants"), problems)
-        _read_nets(_or_empty(doc, "nets"), filename, nets, problems, constants, taint)
+        _read_nets(_or_empty(doc, "nets"), filename, nets, problems, constants, taint, line_of("nets"))
         raw_blocks = doc.get("blocks")
         if raw_blocks is None:
             raw_blocks = []
@@ -727,14 +745,14 @@ def _cut(text: str, width: int = 60) -> str:
     return text if len(text) <= width else text[:width - 3] + "..."
 
 
-def _read_nets(raw, filename, nets, problems, constants=None, failed=None):
-    """A sheet's ``nets:``; the name of each declaration that fails goes into ``failed``."""
+def _read_nets(raw, filename, nets, problems, constants=None, failed=None, line=None):
+    """A sheet's ``nets:`` (at ``line``); the name of each declaration that fails goes into ``failed``."""
     failed = set() if failed is None else failed
     if not isinstance(raw, dict):
-        problems.append(Problem(filename, getattr(raw, "line", None), None, "'nets' must be a mapping"))
+        problems.append(Problem(filename, getattr(raw, "line", None) or line, None, "'nets' must be a mapping"))
         return
     for name, spec in raw.items():
-        line = raw.key_lines.get(name) if hasattr(raw, "key_lines") else None
+        line = raw.key_lines.get(name, line) if hasattr(raw, "key_lines") else line
         where = (filename, line, f"net {shown(_cut(name))}")
         n0 = len(problems)
         _read_net(name, spec, where, filename, line, nets, problems, constants)
@@ -862,7 +880,7 @@ def _read_block(raw, filename, sheet, problems, constants=None, line=None) -> Bl
     for port in kind.inputs:
         value = raw.get(port.name)
         port_where = (filename, key_line(port.name, line), name)
-        if value is None:
+        if value is None and not texts.get(port.name):       # absent or empty; `null` is the name "null"
             if port.required and port.kind == "servo":
                 problems.append(Problem(*where, f"a {kind.name} must be on a servo shaft (servo: NAME)"))
             elif port.required:
