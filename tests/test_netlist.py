@@ -373,3 +373,82 @@ def test_each_arrow_literal_is_the_exact_value_its_comment_gives_rounded_to_its_
             assert float(f"{exact:.{figures}g}") == float(m["num"]), f"{f.name}:{i}: {line.strip()}"
             checked += 1
     assert checked > 80
+
+
+# --------------------------------------------------------------------------- bad input (issue #12); the corpus is tests/hostile
+from arrow_analog import safeyaml  # noqa: E402
+
+ROOT = ARROW.parent.parent
+
+
+@pytest.mark.parametrize("path", sorted(ARROW.glob("*.yaml")) + sorted((ROOT / "examples").glob("*.yaml"))
+                         + sorted((ROOT / "cards").glob("*.yaml")), ids=lambda p: p.name)
+def test_the_bounded_reader_reads_every_shipped_file_as_yaml_safe_load_does(path):
+    text = path.read_text()
+    assert safeyaml.load(text) == yaml.safe_load(text)
+
+
+@pytest.mark.parametrize("name", ["off", "no", "yes", "on", "true", "null", "~", "1", "1.50", "1e3", "2001-12-14"])
+def test_a_name_is_the_text_it_is_written_as(name):
+    p = loads(f"""
+sheet: 3.10
+nets:
+  {name}: {{quantity: {name}, unit: {name}}}
+blocks:
+  - {{name: {name}, kind: summer, in: {{{name}: 1, +ref: 1}}, out: {name}}}
+  - {{name: P{name}, kind: pot, in: {name}, k: 0.5, out: p}}
+  - {{name: L{name}, kind: summer, in: [[{name}, 2]], out: q}}
+""")
+    b = p.blocks[name]
+    assert b.sums["in"] == [(name, 1.0), ("+ref", 1.0)] and b.outs["out"] == name and b.sheet == "3.10"
+    assert p.blocks[f"P{name}"].nets["in"] == name and p.blocks[f"L{name}"].sums["in"] == [(name, 2.0)]
+    assert (p.nets[name].quantity, p.nets[name].unit) == (name, name)
+
+
+def test_exponents_without_a_point_are_numbers():
+    p = loads("blocks: [{name: A1, kind: summer, in: {a: 1e-3, b: 5e-1, c: {R: 1.0e1}}, out: s},"
+              " {name: P1, kind: pot, in: +ref, k: 5e-1, out: a}, {name: P2, kind: pot, in: +ref, k: 0, out: b},"
+              " {name: P3, kind: pot, in: +ref, k: 0, out: c}]")
+    assert p.blocks["A1"].sums["in"] == [("a", 0.001), ("b", 0.5), ("c", 0.1)]
+    assert p.blocks["P1"].params["k"] == 0.5
+
+
+def test_a_merged_key_may_be_overridden_but_a_key_written_twice_is_refused():
+    p = loads("notes: [&pot {kind: pot, in: +ref, k: 0.5, out: a}]\n"
+              "blocks:\n  - {<<: *pot, name: P1, k: 0.25}\n")
+    assert p.blocks["P1"].params["k"] == 0.25 and p.blocks["P1"].nets["in"] == "+ref"
+    got = problems("notes: [&pot {kind: pot, in: +ref, k: 0.5, out: a}]\n"
+                   "blocks:\n  - {<<: *pot, name: P1, k: 0.25, k: 0.3}\n")
+    assert got == ["p.yaml:3: YAML: duplicate key 'k'"]
+
+
+def test_inverted_ranges_and_non_finite_taps_are_problems():
+    got = problems("""
+blocks:
+  - {name: L1, kind: limiter, in: +ref, lo: 10, hi: -10, out: a}
+  - {name: L2, kind: limiter, in: +ref, lo: 3, hi: 3, out: b}
+  - {name: S1, kind: servo, in: {+ref: 0.1}, lo: 100, hi: -100, out: m}
+  - {name: C1, kind: card, taps: [0, .nan], values: [0, 1], exc: +ref, servo: S1, out: c}
+""")
+    assert got == ["p.yaml:3: L1: the limits are inverted: lo = 10 V is above hi = -10 V",
+                   "p.yaml:5: S1: the shaft stops are inverted: lo = 100 V is above hi = -100 V",
+                   "p.yaml:6: C1: taps and values must be finite numbers (not .nan or .inf)"]
+
+
+def test_the_loaders_error_carries_the_part_of_the_patch_that_can_be_checked_further():
+    with pytest.raises(PatchError) as e:
+        loads("""
+nets:
+  bad: {scale: 0}
+blocks:
+  - {name: P1, kind: pot, in: +ref, k: 2, out: a}
+  - {name: X1, kind: sumer, in: {+ref: 1}, out: e}
+  - {name: A1, kind: summer, in: {a: 1, e: 1, bad: 1, nope: 1, +ref: 1}, out: s}
+  - {name: C1, kind: card, taps: [0, 1], values: [0, 1], exc: s, servo: P1, out: c}
+""")
+    part = e.value.patch
+    assert part.partial and sorted(part.blocks) == ["A1", "C1"]
+    assert part.blocks["A1"].sums["in"] == [("nope", 1.0), ("+ref", 1.0)]     # what P1, X1, 'bad' may drive: not read
+    assert part.blocks["C1"].servo is None                                       # P1 was refused
+    whole = loads("blocks: [{name: A1, kind: summer, in: {+ref: 1}, out: s}]")
+    assert not whole.partial

@@ -1,0 +1,1 @@
+- {card: 1, tap: 3, printed: ".4", used: ".45", used: ".46", evidence: "a test"}

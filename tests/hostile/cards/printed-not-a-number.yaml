@@ -1,0 +1,9 @@
+# expect: printed[3] '.4x' is not a number and the errata file has no correction
+card_set: mine
+cards:
+  - number: 1
+    name: x
+    ascii: x
+    tap_kind: mach
+    scale: "0.5"
+    printed: [".1", ".2", ".3", ".4x", ".5", ".6", ".7", ".8", ".9", ".95", ".97", ".98", ".99"]

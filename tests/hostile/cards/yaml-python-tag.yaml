@@ -1,0 +1,4 @@
+# expect: python/object/apply:os.system
+card_set: mine
+cards:
+  - !!python/object/apply:os.system [true]

@@ -1,0 +1,4 @@
+# expect: a recursive structure
+card_set: mine
+cards: &c
+  - *c

@@ -1,0 +1,3 @@
+# expect: a block is a mapping with name and kind
+blocks:
+  - A1

@@ -1,0 +1,3 @@
+# expect: input +ref: gain must be a number, not None
+blocks:
+  - {name: A1, kind: summer, in: {+ref: ~}, out: s}

@@ -1,0 +1,3 @@
+# expect: A1: no inputs
+blocks:
+  - {name: A1, kind: summer, in: {}, out: s}

@@ -1,0 +1,3 @@
+# expect: block has no name
+blocks:
+  - {kind: summer, in: {+ref: 1}, out: s}

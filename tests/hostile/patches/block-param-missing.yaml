@@ -1,0 +1,3 @@
+# expect: needs parameter 'k'
+blocks:
+  - {name: P1, kind: pot, in: +ref, out: a}

@@ -1,0 +1,4 @@
+# expect: servo names one servo block
+blocks:
+  - {name: S1, kind: servo, in: {+ref: 0.1}, out: mach}
+  - {name: C1, kind: card, taps: [0, 1], values: [0, 1], exc: +ref, servo: [S1], out: c}

@@ -1,0 +1,2 @@
+card_set: cg31
+blocks: []

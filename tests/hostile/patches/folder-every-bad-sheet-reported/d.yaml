@@ -1,0 +1,2 @@
+nets: {x: {scale: .nan}}
+blocks: []

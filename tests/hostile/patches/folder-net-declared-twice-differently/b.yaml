@@ -1,0 +1,3 @@
+nets:
+  x: {quantity: x, unit: ft, scale: 2}
+blocks: []

@@ -1,0 +1,5 @@
+# expect: has a character that cannot be printed
+# not-line: y
+nets:
+  "x\ny": {quantity: x}
+blocks: []

@@ -1,0 +1,3 @@
+# expect: constant K: must be finite, not nan
+constants: {K: .nan}
+blocks: []

@@ -1,0 +1,3 @@
+# expect: 'constants' must be a mapping of NAME: number
+constants: [1, 2]
+blocks: []

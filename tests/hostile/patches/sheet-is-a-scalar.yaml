@@ -1,0 +1,2 @@
+# expect: a sheet is a mapping with 'nets' and 'blocks'
+just some words

@@ -1,0 +1,3 @@
+# expect: 'nets' must be a mapping
+nets: [a, b]
+blocks: []

@@ -1,0 +1,3 @@
+# expect: title is one line of text
+title: {pitch: equation}
+blocks: []

@@ -1,0 +1,4 @@
+# expect: YAML: 
+blocks:
+  - name: A1
+     kind: summer

@@ -1,0 +1,2 @@
+# expect: empty sheet
+# a sheet with nothing in it

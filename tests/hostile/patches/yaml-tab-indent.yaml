@@ -1,0 +1,3 @@
+# expect: YAML: 
+blocks:
+	- {name: A1, kind: summer, in: {+ref: 1}, out: s}

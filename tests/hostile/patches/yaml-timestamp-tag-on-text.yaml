@@ -1,0 +1,3 @@
+# expect: cannot read 'yesterday' as timestamp
+title: !!timestamp yesterday
+blocks: []

@@ -1,0 +1,390 @@
+"""Bad input, every piece refused with a clear message: the hostile corpus, the cases made at test
+time, and fuzzing of the loader.
+
+The corpus is ``tests/hostile/<kind>/``, one case a file; its header comments say what it must
+produce (``tests/hostile/README.md``).  Each kind has its runner in :data:`RUNNERS`.  Through
+the command line a case is run in-process (``main``, which is what ``arrow-analog`` calls: an
+exception would fail the test where the console script prints a traceback); a few cases that
+could hang the suite if a check broke (a FIFO) run as ``python -m arrow_analog.cli`` with a
+timeout.
+"""
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import re
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import arrow_analog
+from arrow_analog import netlist, safeyaml
+from arrow_analog.cards import CardError, load_cards
+from arrow_analog.cli import main
+from arrow_analog.netlist import PatchError
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = Path(__file__).resolve().parent / "hostile"
+
+
+# --------------------------------------------------------------------------- the corpus
+def _header(case: Path) -> dict:
+    """A case's expectations: its header comments (a folder's: its first sheet's)."""
+    first = case if case.is_file() else sorted(case.glob("*.yaml"))[0]
+    want = {"expect": [], "not": [], "not-line": []}
+    for line in first.read_bytes().decode("utf-8", "replace").splitlines():
+        m = re.match(r"# (expect|not|not-line): (.*)$", line)
+        if m:
+            want[m[1]].append(m[2])
+        elif not line.startswith("#"):
+            break
+    assert want["expect"], f"{case}: no '# expect:' line"
+    return want
+
+
+def _run(argv) -> tuple[int, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(argv)
+    return code, out.getvalue() + err.getvalue()
+
+
+def _assert_output(text: str, want: dict, case):
+    for e in want["expect"]:
+        assert e in text, f"{case}: {e!r} not in\n{text}"
+    for n in want["not"]:
+        assert n not in text, f"{case}: {n!r} in\n{text}"
+    for n in want["not-line"]:
+        assert not any(line.startswith(n) for line in text.splitlines()), f"{case}: a line starts {n!r}\n{text}"
+
+
+def run_patch(case: Path):
+    """``arrow-analog check CASE`` exits 1 with the messages; ``arrow_analog.load`` raises a
+    PatchError with the first of them, in a problem naming the case's file and a line."""
+    want = _header(case)
+    code, text = _run(["check", str(case)])
+    assert code == 1, text
+    _assert_output(text, want, case)
+    with pytest.raises(PatchError) as e:
+        arrow_analog.load(case)
+    first = want["expect"][0]
+    assert any(first in str(p) and p.file.startswith(str(case)) and isinstance(p.line, int) and p.line >= 1
+               for p in e.value.problems), f"{case}: {first!r} with a file and line not in\n{e.value}"
+
+
+def run_cards(case: Path):
+    """``arrow-analog cards --path CASE`` exits 1 with the message; ``load_cards(path=CASE)``
+    raises a CardError with it, naming the file."""
+    want = _header(case)
+    code, text = _run(["cards", "--path", str(case)])
+    assert code == 1, text
+    _assert_output(text, want, case)
+    with pytest.raises(CardError) as e:
+        load_cards(path=case)
+    assert want["expect"][0] in str(e.value) and case.stem in str(e.value), str(e.value)
+
+
+#: each kind of input in the corpus, and how its cases are run
+RUNNERS = {"patches": run_patch, "cards": run_cards}
+
+
+def _cases():
+    for kind in sorted(p.name for p in CORPUS.iterdir() if p.is_dir()):
+        for case in sorted((CORPUS / kind).iterdir()):
+            if not case.name.endswith(".errata.yaml"):
+                yield pytest.param(kind, case, id=f"{kind}/{case.name}")
+
+
+CASES = list(_cases())
+
+
+def test_every_kind_of_case_has_a_runner_and_the_corpus_its_size():
+    kinds = {p.name for p in CORPUS.iterdir() if p.is_dir()}
+    assert kinds <= set(RUNNERS), kinds - set(RUNNERS)
+    assert len(CASES) >= 100
+
+
+@pytest.mark.parametrize("kind, case", CASES)
+def test_a_hostile_case_gets_its_message(kind, case):
+    RUNNERS[kind](case)
+
+
+# --------------------------------------------------------------------------- made at test time
+def _problems_of(path) -> list[str]:
+    with pytest.raises(PatchError) as e:
+        netlist.load_patch(path)
+    for p in e.value.problems:
+        assert p.file.startswith(safeyaml.shown(str(path))), p
+    return [str(p) for p in e.value.problems]
+
+
+def bomb(levels: int = 9, width: int = 9, field: str = "source") -> str:
+    """A billion laughs (9 levels of 9 aliases: 9^9 'lol's), about 1 KB, in one field of a block."""
+    chain = ", ".join([f"&l0 [{', '.join(['lol'] * width)}]"] +
+                      [f"&l{i} [{', '.join([f'*l{i - 1}'] * width)}]" for i in range(1, levels)])
+    value = {"source": f"[{chain}]", "k": f"[{chain}]", "in": f"{{x: [{chain}]}}", "sheet": ""}[field]
+    sheet = f"sheet: [{chain}]\n" if field == "sheet" else ""
+    block = f"  - {{name: A1, kind: summer, in: {{+ref: 1}}, out: s, {field}: {value}}}\n" if value else \
+        "  - {name: A1, kind: summer, in: {+ref: 1}, out: s}\n"
+    return sheet + "blocks:\n" + block.replace("in: {+ref: 1}, out: s, in:", "out: s, in:")
+
+
+@pytest.mark.parametrize("field", ["source", "k", "in", "sheet"])
+def test_a_1_kb_alias_bomb_is_refused_at_once_wherever_it_stands(tmp_path, field):
+    text = bomb(field=field)
+    assert len(text) < 1100
+    p = tmp_path / "bomb.yaml"
+    p.write_text(text)
+    t0 = time.perf_counter()
+    got = _problems_of(p)
+    assert time.perf_counter() - t0 < 1.0
+    assert len(got) == 1 and re.match(rf"{re.escape(str(p))}:\d+: more than 100,000 YAML nodes \(the limit\), "
+                                      "counting what aliases repeat$", got[0]), got
+    code, out = _run(["check", str(p)])
+    assert code == 1 and "more than 100,000 YAML nodes" in out
+
+
+def test_aliases_within_the_limits_still_work_and_a_merge_may_be_overridden(tmp_path):
+    p = tmp_path / "merge.yaml"
+    p.write_text("notes: [&pot {kind: pot, in: +ref, k: 0.5}]\n"
+                 "blocks:\n  - {<<: *pot, name: P1, out: a}\n  - {<<: *pot, name: P2, k: 0.25, out: b}\n")
+    patch = netlist.load_patch(p)
+    assert patch.blocks["P1"].params["k"] == 0.5 and patch.blocks["P2"].params["k"] == 0.25
+
+
+def test_a_5_mb_sheet_or_card_file_is_not_read(tmp_path):
+    big = tmp_path / "big.yaml"
+    big.write_text("blocks: []\n" + ("# " + "x" * 97 + "\n") * 50_000)
+    got = _problems_of(big)
+    assert got == [f"{big}: 5,000,011 bytes: larger than the limit of 4,000,000 bytes (4 MB) a file"]
+    with pytest.raises(CardError, match="larger than the limit of 4,000,000 bytes"):
+        load_cards(path=big)
+
+
+def test_a_sheet_of_too_many_nodes_is_refused_where_it_crosses(tmp_path, monkeypatch):
+    monkeypatch.setattr(safeyaml.LinedSafeLoader, "max_nodes", 1000)
+    p = tmp_path / "wide.yaml"
+    p.write_text("notes:\n" + "".join(f"  - [{i}, {i}]\n" for i in range(500)) + "blocks: []\n")
+    assert _problems_of(p) == [f"{p}:334: more than 1,000 YAML nodes (the limit), counting what aliases repeat"]
+
+
+def test_the_patch_wide_node_budget(tmp_path, monkeypatch):
+    monkeypatch.setattr(netlist, "MAX_PATCH_NODES", 500)
+    for name in "abc":
+        (tmp_path / f"{name}.yaml").write_text("notes: [" + ", ".join(["1"] * 200) + "]\n")
+    got = _problems_of(tmp_path)
+    assert got == [f"{tmp_path / 'c.yaml'}:1: the patch's sheets have more than 500 YAML nodes together "
+                   "(the limit of a patch), counting what aliases repeat"]
+
+
+def test_too_many_blocks_is_said_once(tmp_path, monkeypatch):
+    monkeypatch.setattr(netlist, "MAX_BLOCKS", 5)
+    for name in "ab":
+        (tmp_path / f"{name}.yaml").write_text("blocks:\n" + "".join(
+            f"  - {{name: {name}{i}, kind: summer, in: {{+ref: 1}}, out: {name}s{i}}}\n" for i in range(4)))
+    assert _problems_of(tmp_path) == [f"{tmp_path / 'b.yaml'}:3: more than 5 blocks: the limit of a patch; "
+                                      "the blocks from here on are not read"]
+
+
+def test_too_many_sheets_in_a_folder(tmp_path):
+    for i in range(netlist.MAX_SHEETS + 1):
+        (tmp_path / f"s{i:03d}.yaml").write_text("blocks: []\n")
+    assert _problems_of(tmp_path) == [f"{tmp_path}: 201 sheet files: more than the limit of 200 a patch"]
+
+
+def test_a_million_digit_integer_and_a_hundred_thousand_brackets_are_refused_fast(tmp_path):
+    p = tmp_path / "long.yaml"
+    p.write_text("blocks:\n  - {name: P1, kind: pot, in: +ref, out: a, k: " + "7" * 1_000_000 + "}\n")
+    t0 = time.perf_counter()
+    assert _problems_of(p) == [f"{p}:2: P1: k: an integer of 1,000,000 digits: more than the limit of 15 digits"]
+    p.write_text("notes: " + "[" * 100_000 + "]" * 100_000 + "\n")
+    assert _problems_of(p) == [f"{p}:1: nested more than 50 levels deep (the limit)"]
+    assert time.perf_counter() - t0 < 5.0
+
+
+@pytest.mark.parametrize("data, want", [
+    (b"blocks:\n  - {name: A1, kind: summer, in: {+ref: 1}, out: s, source: caf\xe9}\n",
+     "{f}:2: not UTF-8 text (byte 0xe9)"),
+    (b"blocks:\n  - {name: A1, kind: summer, in: {+ref: 1}, out: s, source: a\x07b}\n",
+     "{f}:2: YAML: control characters are not allowed: #x0007"),
+    (b"blocks: []\nnotes: \x00\n", "{f}:2: YAML: control characters are not allowed: #x0000"),
+])
+def test_bytes_that_are_not_yaml_text(tmp_path, data, want):
+    p = tmp_path / "bytes.yaml"
+    p.write_bytes(data)
+    assert _problems_of(p) == [want.format(f=p)]
+
+
+def test_every_unreadable_sheet_of_a_folder_is_reported_the_others_still_read(tmp_path):
+    (tmp_path / "a.yaml").write_bytes(b"blocks: [\xff]\n")
+    (tmp_path / "b.yaml").symlink_to("/dev/zero")
+    (tmp_path / "c.yaml").symlink_to(tmp_path / "d.yaml")
+    (tmp_path / "d.yaml").symlink_to(tmp_path / "c.yaml")
+    (tmp_path / "e.yaml").symlink_to(tmp_path / "nowhere.yaml")
+    (tmp_path / "f.yaml").mkdir()
+    s = socket.socket(socket.AF_UNIX)
+    try:
+        s.bind(str(tmp_path / "g.yaml"))
+        (tmp_path / "h.yaml").write_text("blocks: [{name: P1, kind: pot, in: +ref, k: 2, out: x}]\n")
+        got = _problems_of(tmp_path)
+    finally:
+        s.close()
+    loop = os.strerror(40)      # ELOOP
+    assert got == [f"{tmp_path / 'a.yaml'}:1: not UTF-8 text (byte 0xff)",
+                   f"{tmp_path / 'b.yaml'}: a character device, not a regular file: not read",
+                   f"{tmp_path / 'c.yaml'}: cannot read: {loop}",
+                   f"{tmp_path / 'd.yaml'}: cannot read: {loop}",
+                   f"{tmp_path / 'e.yaml'}: cannot read: No such file or directory",
+                   f"{tmp_path / 'f.yaml'}: a folder, not a regular file: not read",
+                   f"{tmp_path / 'g.yaml'}: a socket, not a regular file: not read",
+                   f"{tmp_path / 'h.yaml'}:1: P1: k = 2 is outside [0, 1]"]
+
+
+def test_a_symlink_loop_given_as_the_patch(tmp_path):
+    (tmp_path / "x.yaml").symlink_to(tmp_path / "x.yaml")
+    assert _problems_of(tmp_path / "x.yaml") == [f"{tmp_path / 'x.yaml'}: cannot read: {os.strerror(40)}"]
+
+
+def test_a_newline_in_a_file_name_forges_no_line(tmp_path):
+    (tmp_path / "a\nforged.yaml:1: X: all is well.yaml").write_text(
+        "blocks: [{name: P1, kind: pot, in: +ref, k: 2, out: x}]\n")
+    code, out = _run(["check", str(tmp_path)])
+    assert code == 1
+    lines = out.splitlines()
+    assert lines[0] == f"{tmp_path}: 1 problem(s)" and len(lines) == 2
+    assert lines[1] == f"{tmp_path}/a\\nforged.yaml:1: X: all is well.yaml:1: P1: k = 2 is outside [0, 1]"
+
+
+def _cli(*argv, timeout=120):
+    return subprocess.run([sys.executable, "-m", "arrow_analog.cli", *map(str, argv)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def test_a_fifo_is_never_opened_by_the_command(tmp_path):
+    """As a sheet of a folder, as the patch itself and as a card file: refused, at once, and the
+    rest of the folder still read.  A separate process, so that a regression blocks it, not the suite."""
+    folder = tmp_path / "patch"
+    folder.mkdir()
+    os.mkfifo(folder / "a.yaml")
+    (folder / "b.yaml").write_text(bomb())
+    (folder / "c\n.yaml").write_text("blocks: [{name: L1, kind: limiter, in: +ref, lo: 1, hi: -1, out: y}]\n")
+    r = _cli("check", folder)
+    assert r.returncode == 1 and "Traceback" not in r.stdout + r.stderr, r.stdout + r.stderr
+    assert r.stdout.splitlines() == [
+        f"{folder}: 3 problem(s)",
+        f"{folder / 'a.yaml'}: a FIFO, not a regular file: not read",
+        f"{folder / 'b.yaml'}:2: more than 100,000 YAML nodes (the limit), counting what aliases repeat",
+        f"{folder}/c\\n.yaml:1: L1: the limits are inverted: lo = 1 V is above hi = -1 V"]
+    r = _cli("check", folder / "a.yaml")
+    assert r.returncode == 1 and f"{folder / 'a.yaml'}: a FIFO, not a regular file: not read" in r.stdout
+    r = _cli("cards", "--path", folder / "a.yaml")
+    assert r.returncode == 1 and "a FIFO, not a regular file: not read" in r.stderr
+
+
+def test_a_card_file_bomb_is_refused(tmp_path):
+    p = tmp_path / "bomb.yaml"
+    chain = ", ".join(["&l0 [" + ", ".join(["lol"] * 9) + "]"] +
+                      [f"&l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, 9)])
+    p.write_text(f"card_set: bomb\nnotes: [{chain}]\ncards: []\n")
+    t0 = time.perf_counter()
+    with pytest.raises(CardError, match="more than 100,000 YAML nodes"):
+        load_cards(path=p)
+    assert time.perf_counter() - t0 < 1.0
+
+
+# --------------------------------------------------------------------------- fuzzing the loader
+#: pieces of YAML and of sheets, from which random documents are put together
+TOKENS = ["blocks", "nets", "constants", "card_set", "sheet", "title", "notes", "name", "kind", "summer", "pot",
+          "integrator", "servo", "card", "limiter", "input", "relay", "highgain", "in", "out", "k", "ic", "lo",
+          "hi", "R", "gain", "signal", "step", "table", "taps", "values", "exc", "ctl", "+ref", "-ref", "gnd",
+          "x", "A1", "P1", "S1", "cg29", ":", ": ", ",", "[", "]", "{", "}", "- ", "\n", "\n  ", "\n    ",
+          " ", "&a ", "*a", "<<: ", "!!int ", "!!str ", "!!set ", "!!python/object:os.system ", "!x ", "'", '"',
+          "#", "|", ">", "1", "0.5", "-3", "1e-3", ".nan", ".inf", "1e400", "9" * 40, "off", "null", "~",
+          "yes", "1/0", "K", " x 2", "(", ")", "---", "...", "\t", "\x00", "\x1b", "é", "\u2028", "\ud800",
+          "2001-12-14", "1:30", "0x1F"]
+#: what a scalar of a valid patch may be replaced by
+ODD = [".nan", ".inf", "-.inf", "1e400", "9" * 30, "off", "null", "~", "[1, 2]", "{a: 1}", "*x", "&x y",
+       "!!int z", "''", '"\\n"', "-1", "1e-3", "0x1F", "1:30", "<<", "yes", "2", "0", "100", "A1", "s", "x", "+ref"]
+SEEDS = [(ROOT / "examples" / f"{n}.yaml").read_text() for n in
+         ("oscillator", "decay", "division", "bang_bang", "card_sweep", "overload")] + \
+        [(ROOT / "patches" / "arrow" / "3.09-servos.yaml").read_text()]
+_FUZZ = settings(max_examples=200, deadline=None, database=None,
+                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+@st.composite
+def mutated_patch(draw):
+    """A valid patch with a few random edits: slices cut, pieces inserted, scalars replaced, lines
+    doubled, swapped or re-indented."""
+    text = draw(st.sampled_from(SEEDS))
+    for _ in range(draw(st.integers(1, 4))):
+        op = draw(st.sampled_from(["cut", "insert", "scalar", "double", "swap", "indent"]))
+        lines = text.split("\n")
+        if op == "cut" and text:
+            i = draw(st.integers(0, len(text) - 1))
+            text = text[:i] + text[i + draw(st.integers(1, 20)):]
+        elif op == "insert":
+            i = draw(st.integers(0, len(text)))
+            text = text[:i] + draw(st.sampled_from(TOKENS)) + text[i:]
+        elif op == "scalar":
+            words = list(re.finditer(r"[A-Za-z0-9_.+/-]+", text))
+            if words:
+                w = draw(st.sampled_from(words))
+                text = text[:w.start()] + draw(st.sampled_from(ODD)) + text[w.end():]
+        elif op in ("double", "swap", "indent") and lines:
+            i, j = draw(st.integers(0, len(lines) - 1)), draw(st.integers(0, len(lines) - 1))
+            if op == "double":
+                lines.insert(i, lines[i])
+            elif op == "swap":
+                lines[i], lines[j] = lines[j], lines[i]
+            else:
+                lines[i] = draw(st.sampled_from(["", "  ", "    "])) + lines[i].lstrip(" ")[:len(lines[i])] \
+                    if draw(st.booleans()) else lines[i][2:]
+            text = "\n".join(lines)
+    return text
+
+
+def _machine_or_problems(text: str, folder: Path):
+    """Whatever the document: ``arrow_analog.load`` gives a machine or a PatchError whose every
+    problem names the file and a line, and ``check`` exits 0 or 1 with only such problems."""
+    path = folder / "fuzz.yaml"
+    path.write_bytes(text.encode("utf-8", "surrogatepass"))
+    try:
+        m = arrow_analog.load(path)
+    except PatchError as e:
+        assert e.problems
+        for p in e.problems:
+            assert p.file == str(path) and isinstance(p.line, int) and p.line >= 1, str(p)
+    else:
+        assert isinstance(m, arrow_analog.Machine)
+    code, out = _run(["check", str(path)])
+    lines = out.splitlines()
+    if code == 1:
+        assert re.fullmatch(rf"{re.escape(str(path))}: \d+ problem\(s\)", lines[0]), out
+        assert all(re.match(rf"{re.escape(str(path))}:\d+: ", line) for line in lines[1:]), out
+    else:
+        assert code == 0 and "clean" in lines[0], out
+
+
+@pytest.fixture(scope="module")
+def fuzz_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("fuzz")
+
+
+@_FUZZ
+@given(text=st.lists(st.sampled_from(TOKENS), max_size=60).map("".join))
+def test_fuzz_random_yamlish_text(fuzz_dir, text):
+    _machine_or_problems(text, fuzz_dir)
+
+
+@_FUZZ
+@given(text=mutated_patch())
+def test_fuzz_mutations_of_valid_patches(fuzz_dir, text):
+    _machine_or_problems(text, fuzz_dir)
