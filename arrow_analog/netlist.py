@@ -275,7 +275,7 @@ _TOKEN = re.compile(r"""\s*(?:
   )""", re.X)
 _TIMES = ("*", "×", "x")
 _MAX_DEPTH = 32
-#: the most numbers, names and signs in one expression (the Arrow's longest has 9)
+#: the most numbers, names and signs in one expression (the shipped sheets' longest has 15)
 MAX_TOKENS = 100
 #: the most digits after a decimal point (a double needs 17 to be written exactly)
 MAX_FRACTION_DIGITS = 20

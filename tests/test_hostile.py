@@ -10,6 +10,7 @@ timeout.
 """
 from __future__ import annotations
 
+import argparse
 import contextlib
 import io
 import os
@@ -21,13 +22,15 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import arrow_analog
+import arrow_analog.elements
 from arrow_analog import netlist, safeyaml
 from arrow_analog.cards import CardError, load_cards
-from arrow_analog.cli import main
+from arrow_analog.cli import cmd_check, main
 from arrow_analog.netlist import PatchError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -364,7 +367,10 @@ def _machine_or_problems(text: str, folder: Path):
             assert p.file == str(path) and isinstance(p.line, int) and p.line >= 1, str(p)
     else:
         assert isinstance(m, arrow_analog.Machine)
-    code, out = _run(["check", str(path)])
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+        code = cmd_check(argparse.Namespace(patch=str(path), static=False))   # what main runs, less argparse
+    out = out.getvalue()
     lines = out.splitlines()
     if code == 1:
         assert re.fullmatch(rf"{re.escape(str(path))}: \d+ problem\(s\)", lines[0]), out
@@ -373,9 +379,46 @@ def _machine_or_problems(text: str, folder: Path):
         assert code == 0 and "clean" in lines[0], out
 
 
+_KEYS = sorted({"name", "kind", "source", "note", "card", "taps", "values", "signal", "units", "control_mode"}
+               | {p.name for k in arrow_analog.elements.KINDS.values() for p in k.inputs + k.outputs + k.params})
+_NAMES = st.sampled_from(["A1", "A2", "P1", "S1", "x", "s", "+ref", "-ref", "gnd", "off", "null", "1"])
+_SCALARS = st.one_of(_NAMES, st.sampled_from(ODD), st.integers(-10 ** 20, 10 ** 20), st.floats(), st.booleans(),
+                     st.none(), st.text(max_size=4))
+_VALUES = st.recursive(_SCALARS, lambda inner: st.lists(inner, max_size=3)
+                       | st.dictionaries(st.one_of(_NAMES, st.sampled_from(_KEYS + ["R", "gain", "step", "t", "v"])),
+                                         inner, max_size=3), max_leaves=4)
+
+
+@st.composite
+def _block(draw):
+    """A block of a real kind with a few of its own keys (or anyone's), each with a random value."""
+    kind = arrow_analog.elements.KINDS[draw(st.sampled_from(sorted(arrow_analog.elements.KINDS)))]
+    own = [p.name for p in kind.inputs + kind.outputs + kind.params] + list(kind.options)
+    block = {"name": draw(_NAMES), "kind": kind.name} if draw(st.integers(0, 3)) else {}
+    for key in draw(st.lists(st.sampled_from(own + _KEYS), max_size=5, unique=True)):
+        block[key] = draw(_VALUES)
+    return block
+
+
+_SHEET = st.fixed_dictionaries({}, optional={
+    "blocks": st.one_of(st.lists(_block(), max_size=4), _VALUES), "nets": st.dictionaries(_NAMES, _VALUES, max_size=3),
+    "constants": st.dictionaries(st.sampled_from(["K", "x", "2K", "_a"]), _VALUES, max_size=2),
+    "sheet": _VALUES, "title": _VALUES, "card_set": st.one_of(st.sampled_from(["cg29", "cg31", "../x"]), _VALUES),
+    "notes": _VALUES})
+
+
 @pytest.fixture(scope="module")
 def fuzz_dir(tmp_path_factory):
-    return tmp_path_factory.mktemp("fuzz")
+    """A folder for the fuzzed sheet; the shipped card set read once, not at every example with a card."""
+    import functools
+
+    import arrow_analog.cards
+    import arrow_analog.program
+    cached = functools.lru_cache(maxsize=4)(arrow_analog.cards.load_cards)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(arrow_analog.cards, "load_cards", cached)
+        mp.setattr(arrow_analog.program, "load_cards", cached)
+        yield tmp_path_factory.mktemp("fuzz")
 
 
 @_FUZZ
@@ -388,3 +431,10 @@ def test_fuzz_random_yamlish_text(fuzz_dir, text):
 @given(text=mutated_patch())
 def test_fuzz_mutations_of_valid_patches(fuzz_dir, text):
     _machine_or_problems(text, fuzz_dir)
+
+
+@_FUZZ
+@given(doc=_SHEET)
+def test_fuzz_sheets_of_real_keys_and_random_values(fuzz_dir, doc):
+    """A list where a name goes, a mapping where a number goes, a name where a list goes..."""
+    _machine_or_problems(yaml.safe_dump(doc, allow_unicode=True), fuzz_dir)

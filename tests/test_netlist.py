@@ -405,12 +405,16 @@ blocks:
     assert (p.nets[name].quantity, p.nets[name].unit) == (name, name)
 
 
-def test_exponents_without_a_point_are_numbers():
+def test_exponents_without_a_point_are_numbers_even_where_no_expression_is_read():
     p = loads("blocks: [{name: A1, kind: summer, in: {a: 1e-3, b: 5e-1, c: {R: 1.0e1}}, out: s},"
               " {name: P1, kind: pot, in: +ref, k: 5e-1, out: a}, {name: P2, kind: pot, in: +ref, k: 0, out: b},"
-              " {name: P3, kind: pot, in: +ref, k: 0, out: c}]")
+              " {name: P3, kind: pot, in: +ref, k: 0, out: c}, {name: S1, kind: servo, in: {+ref: 1}, out: m},"
+              " {name: C1, kind: card, taps: [0, 1e-3, 1.0e1], values: [0, 5e-1, 1], exc: +ref, servo: S1, out: w},"
+              " {name: U1, kind: input, signal: {step: {t: 1e-3, v: 2e1}}, out: u}]")
     assert p.blocks["A1"].sums["in"] == [("a", 0.001), ("b", 0.5), ("c", 0.1)]
     assert p.blocks["P1"].params["k"] == 0.5
+    assert p.blocks["C1"].options["taps"] == [0, 0.001, 10.0] and p.blocks["C1"].options["values"] == [0, 0.5, 1]
+    assert p.blocks["U1"].options["signal"] == {"step": {"t": 0.001, "v": 20.0}}
 
 
 def test_a_merged_key_may_be_overridden_but_a_key_written_twice_is_refused():
