@@ -128,8 +128,8 @@ def _problems_of(path) -> list[str]:
     return [str(p) for p in e.value.problems]
 
 
-def bomb(levels: int = 9, width: int = 9, field: str = "source") -> str:
-    """A billion laughs (9 levels of 9 aliases: 9^9 'lol's), about 1 KB, in one field of a block."""
+def bomb(levels: int = 10, width: int = 10, field: str = "source") -> str:
+    """A billion laughs (10 levels of 10 aliases: 10^9 'lol's), under 1 KB, in one field of a block."""
     chain = ", ".join([f"&l0 [{', '.join(['lol'] * width)}]"] +
                       [f"&l{i} [{', '.join([f'*l{i - 1}'] * width)}]" for i in range(1, levels)])
     value = {"source": f"[{chain}]", "k": f"[{chain}]", "in": f"{{x: [{chain}]}}", "sheet": ""}[field]
@@ -142,7 +142,7 @@ def bomb(levels: int = 9, width: int = 9, field: str = "source") -> str:
 @pytest.mark.parametrize("field", ["source", "k", "in", "sheet"])
 def test_a_1_kb_alias_bomb_is_refused_at_once_wherever_it_stands(tmp_path, field):
     text = bomb(field=field)
-    assert len(text) < 1100
+    assert len(text) < 1024
     p = tmp_path / "bomb.yaml"
     p.write_text(text)
     t0 = time.perf_counter()
@@ -293,8 +293,8 @@ def test_a_fifo_is_never_opened_by_the_command(tmp_path):
 
 def test_a_card_file_bomb_is_refused(tmp_path):
     p = tmp_path / "bomb.yaml"
-    chain = ", ".join(["&l0 [" + ", ".join(["lol"] * 9) + "]"] +
-                      [f"&l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, 9)])
+    chain = ", ".join(["&l0 [" + ", ".join(["lol"] * 10) + "]"] +
+                      [f"&l{i} [" + ", ".join([f"*l{i - 1}"] * 10) + "]" for i in range(1, 10)])
     p.write_text(f"card_set: bomb\nnotes: [{chain}]\ncards: []\n")
     t0 = time.perf_counter()
     with pytest.raises(CardError, match="more than 100,000 YAML nodes"):
