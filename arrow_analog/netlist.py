@@ -922,7 +922,6 @@ def _read_sum(value, kind, params, problems, where, constants=None, text=None):
 
     A problem with one term names that term's own line (one resistor a line).
     """
-    lines = {}
     if not isinstance(value, (dict, list)):
         net = _name(value, text, "input", problems, where)
         if net is None:

@@ -50,7 +50,6 @@ arrow_analog.safeyaml.LimitError: ...an alias inside the node it names (a recurs
 from __future__ import annotations
 
 import io
-import math
 import os
 import re
 import stat
