@@ -50,7 +50,7 @@ from pathlib import Path
 from ..elements import BUILTIN_NETS, MACHINE_UNIT
 from ..errors import AnalogError, PatchError, Problem
 from ..machine import Machine
-from ..netlist import Patch, _parse_yaml, load_patch
+from ..netlist import Patch, load_patch, read_yaml
 from ..program import compile_patch
 from ..signals import signal_points, signal_problem, sine_parameters
 from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings, state_integrators
@@ -133,7 +133,7 @@ def is_scenario(path) -> bool:
     if "scenario" not in text:
         return False
     try:
-        doc = _parse_yaml(text, str(p))
+        doc = read_yaml(p)
     except PatchError:
         return False
     return isinstance(doc, dict) and "scenario" in doc
@@ -308,11 +308,7 @@ def load_scenario(path) -> Scenario:
     path = Path(path)
     where = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(Problem(where, None, None, f"cannot read: {e}")) from None
-    try:
-        doc = _parse_yaml(text, where)
+        doc = read_yaml(path)
     except PatchError as e:
         raise ScenarioError(e.problems) from None
     if not isinstance(doc, dict):

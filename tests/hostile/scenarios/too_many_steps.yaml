@@ -3,4 +3,4 @@ scenario: x
 trim: {mach: 0.9, alt: 30000}
 t_end: 1e6
 dt: 1e-12
-every: 1000000000000000
+every: 100000000000000
