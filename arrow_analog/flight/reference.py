@@ -59,6 +59,7 @@ Coefficients (sheet 1 and the card table; card numbers in brackets):
 from __future__ import annotations
 
 import bisect
+import copy
 import math
 from dataclasses import dataclass
 
@@ -81,6 +82,74 @@ K_YAW = ac.PRINTED_NOTES["S P0 gamma b / 2 Iz"]            # 200.25
 K_ROLL_DAMP = ac.S * ac.B**2 * ac.A0 * ac.RHO0 / (4 * ac.IX)   # 27.04 (no sheet note: computed)
 K_ROLL = ac.S * ac.P0 * ac.GAMMA * ac.B / (2 * ac.IX)           # 1206.3 (no sheet note: computed)
 
+#: the augmentation's switches (sheets 3.16, 3.21-3.24), as scenarios and ``--dampers`` name them: the
+#: fixed-gain pitch, roll and yaw dampers, the variable-gain yaw damper, the rudder's actuator (its
+#: hinge-moment rate limit; out, the rudder follows its command exactly)
+DAMPERS = ("pitch", "roll", "yaw", "yaw-variable", "rudder-actuator")
+#: the states the augmentation adds (the quantities of their integrators on the patch): the yaw-rate
+#: gyro's washout lag (deg/s), the lateral accelerometer's lag (g), the rudder actuator (deg)
+AUGMENTED = ("gyro lag", "ny lag", "rudder actuator")
+#: the yaw-rate gyro's inclination, deg nose down (sheet 3.23's drawing: "INCLINATION 3.5° DOWN")
+GYRO_TILT = 3.5
+COS_TILT, SIN_TILT = math.cos(math.radians(GYRO_TILT)), math.sin(math.radians(GYRO_TILT))
+#: the equations the reference can fly: sheet 1's, and without its simplifications
+EQUATIONS = ("1958", "full")
+#: the aileron trim's pot on card 61 (sheet 3.16): 0, the trim circuit is not patched
+AILERON_TRIM = 0.0
+#: the Ay monitor's threshold, the middle of its dead band, g (sheet 3.25: on at 0.3 g, off at 0.2 g)
+AY_MONITOR_MIDDLE = 0.25
+#: the calibrated airspeed's card on the qc servo (sheet 3.20): taps (lb/ft^2) and fractions (CAS/1,000 kt),
+#: the sea-level pitot laws (isentropic below a0, Rayleigh above; P0 2116 lb/ft^2, a0 1116 ft/s) at the taps
+CAS_CARD = ((0.0, 10.0, 40.0, 100.0, 200.0, 350.0, 550.0, 800.0, 1100.0, 1500.0, 1889.4, 2800.0, 4200.0),
+            (0.0, 0.054284, 0.108295, 0.170386, 0.239044, 0.31261, 0.386236, 0.457989, 0.527002, 0.601373,
+             0.661207, 0.773985, 0.913446))
+#: the rudder hinge moment of cards 53 and 54, lb ft per (Ch per deg) x deg x M^2 P/P0: the cards'
+#: common scale 93.78 on a 2 V/deg input through the decided 0.2 MOhm load, into HR/500
+HR_GAIN = 500 * 2 * 93.78 / 0.2
+
+
+@dataclass(frozen=True)
+class Augmentation:
+    """The settings of the augmentation (sheets 3.16, 3.21-3.25), the same numbers as the sheets' pots.
+
+    The report gives the yaw damper's gain ranges (100 K11, 10 K12, 1.0 K13, 10/2.5 K14) and the
+    gyro's tilt, and nothing else: every setting here is reconstructed, each chosen on its sheet
+    to meet the handling targets (see the sheets' notes).
+    """
+
+    pitch_gain: float = 0.45            # deg of elevator per deg/s of q (sheet 3.21)
+    pitch_authority: float = 5.0        # deg
+    roll_gain: float = 0.3              # deg of aileron per deg/s of p (sheet 3.22)
+    roll_authority: float = 5.0         # deg
+    k11: float = 0.25                   # lateral acceleration: 100 K11 deg of rudder per g (sheet 3.23)
+    k12: float = 0.1                    # washed-out gyro yaw rate: 10 K12 deg per deg/s
+    k13: float = 0.249                  # aileron interconnect: 1.0 K13 deg per deg of aileron (rudder against it)
+    k14: float = 0.259                  # aileron x alpha: 10/2.5 K14 deg per (deg of aileron x rad of alpha)
+    washout: float = 2.0                # s, the gyro's washout time constant
+    ny_lag: float = 0.05                # s, the lateral accelerometer's lag
+    yaw_authority: float = 5.0          # deg
+    #: the variable gain's card (sheet 3.24) on the M^2 P/P0 servo: its taps (M^2 P/P0), its tap
+    #: fractions, and the gain a fraction of 1 gives: the feedback of 3.23 (K11, K12) times that gain
+    schedule_taps: tuple = (0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.5, 2.5)
+    schedule_fractions: tuple = (0.96, 0.936, 0.904, 0.88, 0.856, 0.8, 0.8, 0.8, 0.608, 0.392, 0.28, 0.152, 0.072)
+    schedule_range: float = 1.25
+    travel: float = 20.0                # deg, the rudder's stops either way (sheet 3.16)
+    rate: float = 40.0                  # deg/s, the rudder's rate with no hinge moment
+    bandwidth: float = 25.0             # 1/s, the rudder actuator's gain (rate per degree of error)
+    stall: float = 30000.0              # lb ft, the hinge moment at which the actuator stalls against it
+
+
+def pad_state(x, u: "Controls") -> np.ndarray:
+    """x with the augmentation's states after the aircraft's, if it has none: their trim values.
+
+    At a wings-level trim the gyro's washout lag and the accelerometer's lag
+    are 0 and the rudder actuator stands at the pilot's rudder.
+    """
+    x = np.asarray(x, float)
+    if len(x) == len(STATE) + len(AUGMENTED):
+        return x
+    return np.concatenate([x, [0.0, 0.0, u.dr]])
+
 
 @dataclass(frozen=True)
 class Controls:
@@ -96,7 +165,7 @@ class Controls:
 class Reference:
     """The equations of motion, all ten states, in engineering units, on a card set."""
 
-    def __init__(self, cards=None):
+    def __init__(self, cards=None, dampers=(), equations: str = "1958", augmentation: Augmentation | None = None):
         if cards is None:
             cards = load_cards("cg29")
         self.cards = cards
@@ -106,6 +175,119 @@ class Reference:
                 # what the card delivers, per unit of its scale: M x value on the damping cards
                 self._tab[n] = (np.asarray(c.taps, float).tolist(),
                                 (np.asarray(c.fractions, float) / c.scale).tolist())
+        self._configure(dampers, equations, augmentation or Augmentation())
+
+    def _configure(self, dampers, equations, augmentation):
+        dampers = frozenset(dampers)
+        unknown = sorted(dampers - set(DAMPERS))
+        if unknown:
+            raise ValueError(f"unknown damper {unknown[0]!r} (dampers: {', '.join(DAMPERS)})")
+        if equations not in EQUATIONS:
+            raise ValueError(f"equations: {equations!r}: one of {', '.join(EQUATIONS)}")
+        #: the augmentation switched in (a subset of :data:`DAMPERS`); none: sheet 1's aircraft alone
+        self.dampers = dampers
+        #: "1958": sheet 1's equations, as the patch mechanizes them; "full": the forces resolved exactly
+        self.equations = equations
+        self.augmentation = augmentation
+        #: the state: :data:`STATE`, and :data:`AUGMENTED` after it when any damper is in
+        self.states = STATE + AUGMENTED if dampers else STATE
+        a = augmentation
+        self._sched = (list(map(float, a.schedule_taps)),
+                       [float(f) * a.schedule_range for f in a.schedule_fractions])
+
+    def variant(self, dampers=None, equations=None, augmentation=None) -> "Reference":
+        """The same reference (sharing its cards) with other dampers, equations or settings."""
+        other = copy.copy(self)
+        other._configure(self.dampers if dampers is None else dampers, equations or self.equations,
+                         augmentation or self.augmentation)
+        return other
+
+    def full_state(self, x, u: Controls) -> np.ndarray:
+        """x with the augmentation's states after the aircraft's if it has dampers (:func:`pad_state`)."""
+        x = np.asarray(x, float)
+        if len(x) == len(self.states):
+            return x
+        if len(x) != len(STATE):
+            raise ValueError(f"a state has {len(STATE)} or {len(self.states)} entries, not {len(x)}")
+        return pad_state(x, u)
+
+    @staticmethod
+    def _clamp(x, lim):
+        return lim if x > lim else (-lim if x < -lim else x)
+
+    def schedule(self, mpp: float) -> float:
+        """The variable-gain yaw damper's gain on 3.23's feedback at M^2 P/P0, as its card reads it."""
+        taps, vals = self._sched
+        return float(np.interp(mpp, taps, vals))
+
+    def _surfaces(self, xf, u: Controls, M, mpp) -> dict:
+        """The pilot's commands, the dampers' and the surfaces they make (sheets 3.16, 3.21-3.24)."""
+        a, on, cl = self.augmentation, self.dampers, self._clamp
+        alpha, p, q, r = xf[1], xf[3], xf[4], xf[5]
+        lag, nyf, dra = xf[10], xf[11], xf[12]
+        de_d = cl(a.pitch_gain * q, a.pitch_authority) if "pitch" in on else 0.0
+        da_d = cl(a.roll_gain * p, a.roll_authority) if "roll" in on else 0.0
+        de, da = u.de + de_d, u.da + da_d
+        rg = COS_TILT * r - SIN_TILT * p                      # the inclined gyro (sheet 3.6)
+        w = rg - lag                                          # washed out
+        feedback = 100.0 * a.k11 * nyf + 10.0 * a.k12 * w      # 3.23's lateral acceleration and yaw rate
+        gain = self.schedule(mpp) if "yaw-variable" in on else 1.0   # 3.24: that feedback's gain scheduled
+        yaw = gain * feedback - 1.0 * a.k13 * da + 4.0 * a.k14 * alpha / ac.DEG * da
+        dr_d = cl(yaw, a.yaw_authority) if on & {"yaw", "yaw-variable"} else 0.0
+        dr_c = cl(u.dr + dr_d, a.travel)
+        dr = dra if "rudder-actuator" in on else dr_c
+        return {"de surface": de, "da surface": da, "dr surface": dr, "de damper": de_d, "da damper": da_d,
+                "dr damper": dr_d, "dr command": dr_c, "gyro yaw rate": rg, "washed-out yaw rate": w,
+                "yaw feedback": feedback, "yaw gain": gain, "yaw damper sum": yaw, "gyro lag": lag, "ny lag": nyf, "rudder actuator": dra}
+
+    def _augmentation_rates(self, aug, t):
+        """The rates of the augmentation's states, and the rudder's hinge moment and rate limits (sheet 3.16)."""
+        a = self.augmentation
+        M, mpp = t["M"], t["mpp"]
+        # the report's HR: positive towards negative rudder (cards 53, 54; see sheet 3.16)
+        hr = -HR_GAIN * mpp * (self.f(53, M) * t["beta"] + self.f(54, M) * aug["dr surface"])
+        up = a.rate / a.bandwidth * max(0.0, 1.0 - hr / a.stall)      # degrees of error, either way
+        down = a.rate / a.bandwidth * max(0.0, 1.0 + hr / a.stall)
+        err = aug["dr command"] - aug["rudder actuator"]
+        ny = t["Y"] / ac.WEIGHT
+        up0 = a.rate / a.bandwidth * (1.0 - hr / a.stall)
+        down0 = a.rate / a.bandwidth * (1.0 + hr / a.stall)
+        y1 = err - max(0.0, err - up)
+        aug.update({"HR": hr, "rudder rate up": a.bandwidth * up, "rudder rate down": a.bandwidth * down,
+                    "rudder error": err, "ny": ny,
+                    "rudder error limit up unclipped": up0, "rudder error limit up": up,
+                    "rudder error limit down unclipped": down0, "rudder error limit down": down,
+                    "rudder error over the up limit": err - up,
+                    "rudder error over the up limit clipped": max(0.0, err - up),
+                    "rudder error limited up": y1, "rudder error under the down limit": y1 + down,
+                    "rudder error under the down limit clipped": max(0.0, -(y1 + down)),
+                    "rudder error limited": y1 + max(0.0, -(y1 + down)),
+                    "gyro lagdot": aug["washed-out yaw rate"] / a.washout,
+                    "ny lagdot": (ny - aug["ny lag"]) / a.ny_lag,
+                    "rudder actuatordot": a.bandwidth * (y1 + max(0.0, -(y1 + down)))})
+
+    def _full_forces(self, V, alpha, beta, p, q, r, L, D, Y, T, sth, cth, sph, cph):
+        """The force equations without sheet 1's simplifications (``equations: full``).
+
+        Lift and drag resolved into body axes through α and β exactly (so the
+        side force has its -D sin β), thrust along the body axis, gravity; V'
+        the projection of the acceleration on the velocity, α' and β' the
+        flow angles' exact rates, h' the velocity's exact vertical component.
+        """
+        a, b = alpha / ac.DEG, beta / ac.DEG
+        ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
+        fx = L * sa - D * ca * cb
+        fy = Y - D * sb
+        fz = -L * ca - D * sa * cb
+        ax_ = (fx + T) / ac.MASS - ac.G * sth
+        ay = fy / ac.MASS + ac.G * cth * sph
+        az = fz / ac.MASS + ac.G * cth * cph
+        pr, qr_, rr = p / ac.DEG, q / ac.DEG, r / ac.DEG
+        Vdot = ax_ * ca * cb + ay * sb + az * sa * cb
+        adot = ac.DEG * (qr_ - math.tan(b) * (pr * ca + rr * sa) + (az * ca - ax_ * sa) / (V * cb))
+        bdot = ac.DEG * (pr * sa - rr * ca + (-ax_ * ca * sb + ay * cb - az * sa * sb) / V)
+        hdot = V * (ca * cb * sth - sb * cth * sph - sa * cb * cth * cph)
+        return fx, fy, fz, Vdot, adot, bdot, ay, hdot
 
     def f(self, n: int, x: float) -> float:
         """Card n's function at x (Mach or feet), piecewise linear and clamped, as on the machine.
@@ -182,44 +364,55 @@ class Reference:
         cl_b = self.f(39, M) + self.f(40, M) * a
         cl_dr = self.f(41, M) - self.f(42, M) * self.f(74, h)
         cl_da = self.f(43, M) * (1.0 - self.f(35, M) * self.f(73, h))
-        b, dr, da = beta / ac.DEG, u.dr / ac.DEG, u.da / ac.DEG
+        b, dr, da = beta / ac.DEG, u.dr / ac.DEG, u.da / ac.DEG      # the surfaces
         CY = cy_b * b + cy_dr * dr
         Cn = cn_b * b + cn_dr * dr + cn_da * da
         Cl = cl_b * b + cl_dr * dr + cl_da * da
         return CY, Cn, Cl, elastic * b
 
     def _terms(self, x, u: Controls) -> dict:
-        """The equations at state x: the ten rates and the terms they are made of.
+        """The equations at state x: the rates and the terms they are made of.
 
         The one computation behind both :meth:`derivatives` (which takes the
         rates) and :meth:`signals` (which names every term as a net's
         quantity), so that what the solver integrates and what the static
-        check reads cannot drift apart.
+        check reads cannot drift apart.  ``u`` is the pilot's, and the surfaces
+        are worked out first (:meth:`_surfaces`: with every damper out, the
+        pilot's own, the rudder within its travel); x may be the ten aircraft
+        states alone, the augmentation's taken at their trim values (:func:`pad_state`).
         """
-        V, alpha, beta, p, q, r, phi, theta, psi, h = x
+        V, alpha, beta, p, q, r, phi, theta, psi, h = x[:10]
         inv_a, p_ratio, arho = self.atmosphere(h)
         M = V * inv_a
         mpp = M * M * p_ratio
         Qs = 0.5 * ac.GAMMA * ac.P0 * mpp * ac.S
-        CL, cl_alpha, cla, a0 = self.lift(M, h, alpha, u.de)
-        CD = self.drag(M, CL, u.de)
-        CY, Cn, Cl, etl = self.lateral(M, h, alpha, beta, u)
+        aug = self._surfaces(pad_state(x, u), u, M, mpp)
+        s = Controls(aug["de surface"], u.pla, u.thrust, aug["da surface"], aug["dr surface"])
+        CL, cl_alpha, cla, a0 = self.lift(M, h, alpha, s.de)
+        CD = self.drag(M, CL, s.de)
+        CY, Cn, Cl, etl = self.lateral(M, h, alpha, beta, s)
         L, D, Y = Qs * CL, Qs * CD, Qs * CY
         T = self.thrust(M, h, u.pla) if u.thrust is None else u.thrust
-        fz = -L - D * alpha / ac.DEG
-        fx = L * alpha / ac.DEG - D
         th, ph = math.radians(theta), math.radians(phi)
         sth, cth, sph, cph = math.sin(th), math.cos(th), math.sin(ph), math.cos(ph)
-        # V' and alpha' together (sheet 1: each holds the other)
-        A = V * alpha / ac.DEG**2
-        Bv = -ac.G * sth + (T + fx) / ac.MASS - A * q
-        C = q - p * beta / ac.DEG + ac.DEG / V * (ac.G * cth * cph + fz / ac.MASS)
-        Vdot = (A * C + Bv) / (1.0 + A * alpha / V)
-        adot = C - alpha / V * Vdot
-        By = ac.G * cth * sph - Vdot * beta / ac.DEG + Y / ac.MASS
-        bdot = alpha * p / ac.DEG - r + ac.DEG / V * By
+        if self.equations == "full":
+            fx, fy, fz, Vdot, adot, bdot, By, hdot = self._full_forces(V, alpha, beta, p, q, r, L, D, Y, T,
+                                                                       sth, cth, sph, cph)
+        else:
+            fz = -L - D * alpha / ac.DEG
+            fx = L * alpha / ac.DEG - D
+            fy = Y
+            # V' and alpha' together (sheet 1: each holds the other)
+            A = V * alpha / ac.DEG**2
+            Bv = -ac.G * sth + (T + fx) / ac.MASS - A * q
+            C = q - p * beta / ac.DEG + ac.DEG / V * (ac.G * cth * cph + fz / ac.MASS)
+            Vdot = (A * C + Bv) / (1.0 + A * alpha / V)
+            adot = C - alpha / V * Vdot
+            By = ac.G * cth * sph - Vdot * beta / ac.DEG + Y / ac.MASS
+            bdot = alpha * p / ac.DEG - r + ac.DEG / V * By
+            hdot = V * (sth - alpha / ac.DEG * cth * cph - beta / ac.DEG * cth * sph)
         # moments
-        cm = self.moment(M, h, cl_alpha, u.de)
+        cm = self.moment(M, h, cl_alpha, s.de)
         qdot = (ac.DEG * K_PITCH * mpp * cm
                 + K_PITCH_DAMP * arho * (self.f(18, M) * q + self.f(19, M) * adot)
                 + ((ac.IZ - ac.IX) * r * p - ac.IXZ * p * p) / (ac.IY * ac.DEG))
@@ -234,18 +427,20 @@ class Reference:
         Br = k3 * p * q / ac.DEG + rd_aero
         pdot = (Ap + k1 * Br) / (1.0 - k1 * k2)
         rdot = (Br + k2 * Ap) / (1.0 - k1 * k2)
-        # Euler angles (sheet 3.18) and altitude (sheet 3.7)
+        # Euler angles (sheet 3.18)
         qr = q * sph + r * cph
         phidot = p + qr * sth / cth
         thetadot = q * cph - r * sph
         psidot = qr / cth
-        hdot = V * (sth - alpha / ac.DEG * cth * cph - beta / ac.DEG * cth * sph)
-        return dict(V=V, alpha=alpha, beta=beta, p=p, q=q, r=r, phi=phi, theta=theta, psi=psi, h=h,
-                    inv_a=inv_a, p_ratio=p_ratio, arho=arho, M=M, mpp=mpp, Qs=Qs,
-                    CL=CL, cl_alpha=cl_alpha, cla=cla, a0=a0, CD=CD, CY=CY, Cn=Cn, Cl=Cl, etl=etl,
-                    L=L, D=D, Y=Y, T=T, fz=fz, fx=fx, sth=sth, cth=cth, sph=sph, cph=cph, By=By, cm=cm,
-                    Vdot=Vdot, adot=adot, bdot=bdot, pdot=pdot, qdot=qdot, rdot=rdot,
-                    phidot=phidot, thetadot=thetadot, psidot=psidot, hdot=hdot)
+        out = dict(V=V, alpha=alpha, beta=beta, p=p, q=q, r=r, phi=phi, theta=theta, psi=psi, h=h,
+                   inv_a=inv_a, p_ratio=p_ratio, arho=arho, M=M, mpp=mpp, Qs=Qs, s=s,
+                   CL=CL, cl_alpha=cl_alpha, cla=cla, a0=a0, CD=CD, CY=CY, Cn=Cn, Cl=Cl, etl=etl,
+                   L=L, D=D, Y=Y, T=T, fz=fz, fx=fx, fy=fy, sth=sth, cth=cth, sph=sph, cph=cph, By=By, cm=cm,
+                   Vdot=Vdot, adot=adot, bdot=bdot, pdot=pdot, qdot=qdot, rdot=rdot,
+                   phidot=phidot, thetadot=thetadot, psidot=psidot, hdot=hdot)
+        self._augmentation_rates(aug, out)
+        out["aug"] = aug
+        return out
 
     def signals(self, x, u: Controls) -> dict:
         """Every quantity of the equations at state x, by name: what each net of the patch should carry.
@@ -263,8 +458,8 @@ class Reference:
             "theta": t["theta"], "psi": t["psi"], "h": h, "de": u.de, "da": u.da, "dr": u.dr, "pla": u.pla,
             "M": M, "M^2": M * M, "M^3": M ** 3, "P/P0": t["p_ratio"], "M^2 P/P0": mpp,
             "a rho/a0 rho0": t["arho"], "1/a": t["inv_a"], "alpha0E": a0, "alpha - alpha0E": alpha - a0,
-            "CLalphaE": t["cla"], "CL": CL, "CL(alpha)": t["cl_alpha"], "CL^2": CL * CL, "CL de": CL * u.de,
-            "de^2": u.de ** 2, "CD": CD, "CM": cm, "CY": t["CY"], "Cn": t["Cn"], "Cl": t["Cl"], "T": t["T"],
+            "CLalphaE": t["cla"], "CL": CL, "CL(alpha)": t["cl_alpha"], "CL^2": CL * CL,
+            "CD": CD, "CM": cm, "CY": t["CY"], "Cn": t["Cn"], "Cl": t["Cl"], "T": t["T"],
             "L": t["L"], "D": t["D"], "Y": Y, "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS, "Y/m": Y / ac.MASS,
             "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q,
             "57.3 Bz/V": ac.DEG / V * (ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS),
@@ -273,19 +468,72 @@ class Reference:
             "thetadot": t["thetadot"], "psidot": t["psidot"], "hdot": t["hdot"], "By": By,
             "sin theta": sth, "cos theta": cth, "sin phi": sph, "cos phi": cph,
             "cos theta cos phi": cth * cph, "cos theta sin phi": cth * sph,
-            "nz": -fz / (ac.MASS * ac.G), "ny": Y / (ac.MASS * ac.G),
+            "nz": -fz / (ac.MASS * ac.G),
             "M^2 P/P0 CL": mpp * CL, "M^2 P/P0 CD": mpp * CD, "M^2 P/P0 CM": mpp * cm,
             "Bz": ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS,
             "V alpha": V * alpha, "V alpha (alphadot - q)": V * alpha * (adot - q),
             "g1": self.f(66, h), "g2": self.f(92, h), "g3": self.f(67, h), "g9": self.f(68, h),
             "g10": self.f(69, h), "q_dyn": Qs / ac.S, "elastic tail load": Qs * t["etl"],
+            **self._augmentation_signals(t, u),
         }
 
+    def _augmentation_signals(self, t, u: Controls) -> dict:
+        """The quantities of sheets 3.16 and 3.20-3.25: the surfaces, dampers, hinge moments, air data, n_y."""
+        a, aug, s = self.augmentation, t["aug"], t["s"]
+        M, mpp, alpha, beta, p, q, V = t["M"], t["mpp"], t["alpha"], t["beta"], t["p"], t["q"], t["V"]
+        card = self.cards
+        on = self.dampers
+        ny = aug["ny"]
+        # the hinge moments as the cards make them (sheet 3.16): -HE/2000, -HA/1000 in volts
+        he = -(-100.0 * card[47].scale * self.f(47, M) / 5.0 + 2.0 * s.de * card[48].scale * self.f(48, M) / 0.2
+               + 2.0 * alpha * card[49].scale * self.f(49, M) / 0.5)
+        pv = p / V
+        ha = -(-100.0 * card[50].scale * self.f(50, M) / 2.5 + 2.0 * s.da * card[51].scale * self.f(51, M) / 0.1
+               + 2.0 * alpha * card[52].scale * self.f(52, M) / 0.1
+               + -ac.DEG * pv * card[62].scale * self.f(62, M) / 0.25
+               + AILERON_TRIM * -100.0 * card[61].scale * self.f(61, M) / 5.0)
+        qc = mpp * card[57].scale * self.f(57, M) * 4000.0
+        pitch_d = a.pitch_gain * q
+        roll_d = a.roll_gain * p
+        yaw_lim = self._clamp(aug["yaw damper sum"], a.yaw_authority)
+        out = {k: aug[k] for k in ("de surface", "da surface", "dr surface", "de damper", "da damper", "dr damper",
+                                   "dr command", "gyro yaw rate", "washed-out yaw rate", "yaw feedback",
+                                   "yaw damper sum", "gyro lag", "ny lag", "rudder actuator", "HR", "rudder error",
+                                   "rudder error limit up unclipped", "rudder error limit up",
+                                   "rudder error limit down unclipped", "rudder error limit down",
+                                   "rudder error over the up limit", "rudder error over the up limit clipped",
+                                   "rudder error limited up", "rudder error under the down limit",
+                                   "rudder error under the down limit clipped", "rudder error limited", "ny")}
+        out.update({
+            "CL de": t["CL"] * s.de, "de^2": s.de ** 2,
+            "de pitch damper demand": pitch_d, "de pitch damper limited": self._clamp(pitch_d, a.pitch_authority),
+            "da roll damper demand": roll_d, "da roll damper limited": self._clamp(roll_d, a.roll_authority),
+            "dr demand": u.dr + aug["dr damper"],
+            "washed-out yaw rate K12": a.k12 * aug["washed-out yaw rate"], "ny lag K11": a.k11 * aug["ny lag"],
+            "yaw feedback scheduled": aug["yaw gain"] * aug["yaw feedback"],
+            "yaw feedback scheduled variable": self.schedule(mpp) * aug["yaw feedback"],
+            "alpha da": alpha * s.da, "alpha da K14": a.k14 * alpha * s.da, "da surface K13": a.k13 * s.da,
+            "yaw damper limited": yaw_lim, "yaw damper variable engaged": yaw_lim if "yaw-variable" in on else 0.0,
+            "HE": -2000.0 * he, "HA": -1000.0 * ha, "p/V": pv,
+            "ny negative half": min(ny, 0.0), "ny positive half": max(ny, 0.0),
+            "ny magnitude over its threshold": abs(ny) - AY_MONITOR_MIDDLE,
+            "qc": qc, "CAS": 1000.0 * float(np.interp(qc, CAS_CARD[0], CAS_CARD[1])),
+            "vertical speed": 60.0 * t["hdot"],
+        })
+        return out
+
     def derivatives(self, x, u: Controls) -> np.ndarray:
-        """d/dt of the state (V, α, β, p, q, r, φ, θ, ψ, h) at x under controls u."""
+        """d/dt of the state at x under controls u: (V, α, β, p, q, r, φ, θ, ψ, h), then the augmentation's.
+
+        With dampers in, a state of the ten aircraft states alone is taken with
+        the augmentation's at their trim values, and its ten rates returned (the trim's use).
+        """
         t = self._terms(x, u)
-        return np.array([t["Vdot"], t["adot"], t["bdot"], t["pdot"], t["qdot"], t["rdot"],
-                         t["phidot"], t["thetadot"], t["psidot"], t["hdot"]])
+        d = [t["Vdot"], t["adot"], t["bdot"], t["pdot"], t["qdot"], t["rdot"],
+             t["phidot"], t["thetadot"], t["psidot"], t["hdot"]]
+        if self.dampers and len(x) > len(STATE):
+            d += [t["aug"][f"{name}dot"] for name in AUGMENTED]
+        return np.array(d)
 
     def outputs(self, x, u: Controls) -> dict:
         """Derived quantities: Mach, CL, CD, CM, thrust, normal load factor."""
