@@ -3,14 +3,18 @@
 The fingerprints (``tests/data/golden.json``) were taken by
 ``tests/data/make_golden.py`` at the commit the file names, before the
 package was reshaped; a refactor that changes one bit of one trace fails
-here, and names the case.
+here, and names the case.  The Arrow scenarios fly with every damper out
+and the actuators ideal (issue 8): the machine as it was.  The static
+reading is compared on the nets the fingerprint lists: later sheets (the
+dampers, the display) add nets of their own, and the nets that were there
+must read the same to the bit.
 """
 import json
 from pathlib import Path
 
 import pytest
 
-from data.make_golden import compute
+from data.make_golden import compute, digest
 
 GOLDEN = json.loads((Path(__file__).parent / "data" / "golden.json").read_text())
 
@@ -23,6 +27,9 @@ def now():
 @pytest.mark.parametrize("case", sorted(GOLDEN["cases"]))
 def test_bit_identical_to_the_fingerprint(now, case):
     want, got = GOLDEN["cases"][case], now[case]
+    if "volts" in got:                       # the static reading: on the fingerprint's nets
+        assert set(want["nets"]) <= set(got["nets"])
+        got = {"nets": want["nets"], "digest": digest([got["volts"][n] for n in want["nets"]])}
     assert got["nets"] == want["nets"]
     if "final" in want:
         assert got["rows"] == want["rows"]

@@ -14,13 +14,14 @@ import numpy as np
 
 from ..signals import corners, signal_function
 from .arrow import state_integrators
-from .reference import STATE, Controls, Reference
+from .reference import Controls, Reference
 
 
 def reference_flight(ref: Reference, x0, trim_controls: Controls, inputs: dict, t) -> np.ndarray:
     """The reference flown through ``inputs`` (added to the trim controls), sampled at times t.
 
-    Returns X of shape (len(t), 10), its columns in :data:`.STATE` order.
+    Returns X of shape (len(t), n), its columns in the order of ``ref.states``
+    (the ten of :data:`.STATE`, then the augmentation's if it has dampers in).
     Integrated piecewise between the inputs' corners, so that no step in a
     control is smeared by the adaptive solver; inside each piece the controls
     are evaluated just inside it.
@@ -49,16 +50,19 @@ def reference_flight(ref: Reference, x0, trim_controls: Controls, inputs: dict, 
 def agreement(flight, ref: Reference | None = None) -> dict:
     """``{state: volts}``: each recorded integrator's largest difference from the reference flown alike.
 
-    ``flight`` is a :class:`~arrow_analog.flight.scenario.Flight`; states
-    whose integrator's net was not recorded are left out.
+    ``flight`` is a :class:`~arrow_analog.flight.scenario.Flight`; the
+    reference gets the flight's dampers (the augmentation's states are
+    compared too when any is in); states whose integrator's net was not
+    recorded are left out.
     """
-    ref = ref or Reference()
+    ref = (ref or Reference()).variant(dampers=flight.scenario.dampers)
     rec = flight.recording
     start = flight.start if flight.start is not None else flight.trim.state
-    X = reference_flight(ref, start, flight.trim.controls, flight.scenario.inputs, rec.t)
-    integrators = state_integrators(flight.machine.patch)
+    X = reference_flight(ref, ref.full_state(start, flight.trim.controls), flight.trim.controls,
+                         flight.scenario.inputs, rec.t)
+    integrators = state_integrators(flight.machine.patch, ref.states)
     out = {}
-    for j, name in enumerate(STATE):
+    for j, name in enumerate(ref.states):
         _, net = integrators[name]
         if net in rec.nets:
             out[name] = float(np.max(np.abs(rec.volts(net) - flight.machine.net(net).scale * X[:, j])))

@@ -9,7 +9,12 @@ read those maps off a loaded patch, so nothing here restates the sheets.
 >>> from arrow_analog.netlist import load_patch
 >>> patch = load_patch(PATCH)
 >>> state_integrators(patch)["alpha"], control_inputs(patch)["de"]
-(('I_A', '2a'), ('DE', '2de'))
+(('I_A', '2a'), ('DE', '2dep'))
+>>> switch_inputs(patch)["yaw"]
+('ENG_YD', 'eng_yaw')
+
+The augmentation's switches (sheets 3.16, 3.21-3.24) are ``input`` blocks too,
+each driving a net of quantity ``"<damper> engage"``: 0 V out, +100 V in.
 """
 from __future__ import annotations
 
@@ -18,13 +23,15 @@ import os
 from ..errors import PatchError, Problem
 from ..machine import load
 from ..resources import data_path
-from .reference import CONTROLS, STATE, Controls
+from .reference import AUGMENTED, CONTROLS, DAMPERS, STATE, Controls, pad_state
 
-#: the Arrow patch shipped with the package: 13 sheets
+#: the Arrow patch shipped with the package: 19 sheets
 PATCH = data_path("patches", "arrow")
 
 #: the nets a scenario records when it names none: α, q, θ, V, h and the normal load factor
 DEFAULT_RECORD = ["2a", "2q", "2th", "-V/50", "h/800", "10nz"]
+#: an engage switch's volts, in
+ENGAGED = 100.0
 
 
 def load_arrow(path=PATCH):
@@ -32,14 +39,32 @@ def load_arrow(path=PATCH):
     return load(path)
 
 
-def state_integrators(patch) -> dict:
+def state_integrators(patch, names=STATE) -> dict:
     """``{state: (integrator, its output net)}`` for each state of the reference, in :data:`.STATE` order.
 
     Found by quantity: the integrator driving the net whose ``quantity`` is
     the state's name.  Raises :class:`PatchError` if a state has no such
-    integrator, or more than one.
+    integrator, or more than one.  ``names`` may add the augmentation's
+    states (:data:`~.reference.AUGMENTED`).
     """
-    return _blocks_by_quantity(patch, STATE, "integrator", "state")
+    return _blocks_by_quantity(patch, names, "integrator", "state")
+
+
+def switch_inputs(patch) -> dict:
+    """``{damper: (input block, its output net)}`` for each switch of :data:`~.reference.DAMPERS`.
+
+    Found by quantity: the ``input`` block driving the net of quantity
+    ``"<damper> engage"``.  Raises :class:`PatchError` if one is missing or doubled.
+    """
+    found = _blocks_by_quantity(patch, [f"{d} engage" for d in DAMPERS], "input", "switch")
+    return {d: found[f"{d} engage"] for d in DAMPERS}
+
+
+def has_augmentation(patch) -> bool:
+    """Whether the patch carries the augmentation's switches (the Arrow patch does; a bare one may not)."""
+    quantities = {patch.nets[b.outs["out"]].quantity for b in patch.blocks.values()
+                  if b.kind.name == "input" and "out" in b.outs}
+    return any(f"{d} engage" in quantities for d in DAMPERS)
 
 
 def control_inputs(patch) -> dict:
@@ -83,17 +108,33 @@ def _where(patch) -> str:
     return os.path.commonpath([str(f) for f in patch.files]) if patch.files else "<patch>"
 
 
-def settings(machine, x, u: Controls) -> dict:
+def settings(machine, x, u: Controls, dampers=()) -> dict:
     """``{BLOCK.PARAM: value}`` that put the patch at state x (its integrators' ICs) and controls u.
 
     The ICs come first, in :data:`.STATE` order, then the control inputs'
-    offsets; each in volts, by its net's scale.
+    offsets; each in volts, by its net's scale.  On a patch with the
+    augmentation, then its states' ICs (x may carry them after the aircraft's;
+    if not, their trim values, :func:`~.reference.pad_state`) and each
+    switch of :data:`~.reference.DAMPERS`: in (+100 V) if named in ``dampers``, else out.
     """
     out = {}
-    integrators = state_integrators(machine.patch)
-    for name, value in zip(STATE, x):
+    patch = machine.patch
+    augmented = has_augmentation(patch)
+    names = STATE + AUGMENTED if augmented else STATE
+    x = pad_state(x, u) if augmented else x
+    integrators = state_integrators(patch, names)
+    for name, value in zip(names, x):
         block, net = integrators[name]
         out[f"{block}.ic"] = machine.net(net).scale * float(value)
-    for name, (block, net) in control_inputs(machine.patch).items():
+    for name, (block, net) in control_inputs(patch).items():
         out[f"{block}.offset"] = machine.net(net).scale * float(getattr(u, name))
+    unknown = sorted(set(dampers) - set(DAMPERS))
+    if unknown:
+        raise PatchError([Problem(_where(patch), None, None, f"unknown damper {unknown[0]!r} "
+                                                                f"(dampers: {', '.join(DAMPERS)})")])
+    if augmented:
+        for name, (block, _net) in switch_inputs(patch).items():
+            out[f"{block}.offset"] = ENGAGED if name in dampers else 0.0
+    elif dampers:
+        raise PatchError([Problem(_where(patch), None, None, "this patch has no dampers to engage")])
     return out

@@ -13,6 +13,8 @@ A scenario file::
     t_end: 30
     dt: 0.001
     record: [2a, 2q, 2th, -V/50, h/800, 10nz]          # nets (default: the states and n_z)
+    dampers: all                     # the augmentation switched in: all (default), none, or a list
+                                     # of pitch, roll, yaw, yaw-variable, rudder-actuator
 
 Input shapes are those of the ``input`` element (step, ramp, pulse, doublet,
 sine, table, constant).  Files are read with ``yaml.safe_load``; nothing in
@@ -35,10 +37,29 @@ from ..netlist import Patch, load_patch
 from ..program import compile_patch
 from ..signals import signal_problem
 from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings
-from .reference import CONTROLS, STATE, Reference
+from .reference import CONTROLS, DAMPERS, STATE, Reference
 from .trim import trim
 
-_KEYS = {"scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "record", "every"}
+_KEYS = {"scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "record", "every", "dampers"}
+
+
+def parse_dampers(value, where: str = "dampers") -> tuple:
+    """``all``, ``none``, a comma-separated string or a list of :data:`~.reference.DAMPERS` -> a tuple of them.
+
+    >>> parse_dampers("none"), parse_dampers("pitch, roll")
+    ((), ('pitch', 'roll'))
+    """
+    if value in (None, "all"):
+        return DAMPERS
+    if value == "none" or value == []:
+        return ()
+    names = [v.strip() for v in value.split(",")] if isinstance(value, str) else value
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise ScenarioError(f"{where}: all, none, or a list of {', '.join(DAMPERS)}")
+    for n in names:
+        if n not in DAMPERS:
+            raise ScenarioError(f"{where}: unknown damper {n!r} (dampers: {', '.join(DAMPERS)}; or all, none)")
+    return tuple(d for d in DAMPERS if d in names)
 
 
 class ScenarioError(AnalogError, ValueError):
@@ -60,6 +81,7 @@ class Scenario:
     every: int = 1
     record: list = field(default_factory=lambda: list(DEFAULT_RECORD))
     file: str = "<scenario>"
+    dampers: tuple = DAMPERS          # the augmentation switched in (all by default: the aircraft as it flew)
 
 
 def is_scenario(path) -> bool:
@@ -120,10 +142,11 @@ def load_scenario(path) -> Scenario:
     for key in ("t_end", "dt"):
         if key in doc and (not isinstance(doc[key], (int, float)) or doc[key] <= 0):
             raise ScenarioError(f"{where}: {key}: a positive number of seconds")
+    dampers = parse_dampers(doc.get("dampers", "all"), f"{where}: dampers")
     return Scenario(name=str(doc.get("scenario", path.stem)), patch=patch, mach=float(condition["mach"]),
                     alt=float(condition["alt"]), inputs=dict(inputs), ics={k: float(v) for k, v in ics.items()},
                     t_end=float(doc.get("t_end", 30.0)), dt=float(doc.get("dt", 1e-3)), every=int(doc.get("every", 1)),
-                    record=record, file=where)
+                    record=record, file=where, dampers=dampers)
 
 
 @dataclass
@@ -154,14 +177,16 @@ def set_up(sc: Scenario, ref=None):
     """The scenario's start on the machine: (machine, trim, settings, start state).
 
     The reference is trimmed at the scenario's condition, any explicit ``ics``
-    go on top of the trim, and ``settings`` are the machine settings there.
+    go on top of the trim, and ``settings`` are the machine settings there,
+    with the scenario's dampers switched in (the trim is theirs too: at a
+    wings-level trim they command nothing).
     """
     tr = trim(sc.mach, sc.alt, ref or Reference())
     m = build_machine(sc.patch, sc.inputs)
     x0 = tr.state.copy()
     for name, value in sc.ics.items():
         x0[STATE.index(name)] = value
-    return m, tr, settings(m, x0, tr.controls), x0
+    return m, tr, settings(m, x0, tr.controls, dampers=sc.dampers), x0
 
 
 def fly(sc: Scenario, ref=None, progress=None, method: str = "rk4", set: dict | None = None,

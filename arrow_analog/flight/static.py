@@ -29,10 +29,13 @@ class Reading:
 
 
 def static_check(machine, x, u: Controls, ref: Reference | None = None) -> list[Reading]:
-    """Every net whose quantity the reference computes, read at state x and controls u; largest error first."""
+    """Every net whose quantity the reference computes, read at state x and controls u; largest error first.
+
+    The patch's dampers are switched as the reference's (:attr:`Reference.dampers`).
+    """
     ref = ref or Reference()
     expect = ref.signals(x, u)
-    volts = machine.settle("IC", set=settings(machine, x, u))
+    volts = machine.settle("IC", set=settings(machine, x, u, dampers=ref.dampers))
     readings = []
     for name in machine.nets:
         net = machine.patch.nets[name]

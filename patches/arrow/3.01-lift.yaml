@@ -9,6 +9,12 @@ notes: |
   through the load resistors of the card table; where the table's input sign
   cannot give the printed output, the sign that gives sheet 1's equation is
   used and the block says so.
+  The elevator (the surface chain of issue 8): the pilot's command 2 dep and the pitch
+  damper's 2 ded (sheet 3.21, 0 V while it is out) are summed by the elevator actuator,
+  an ideal follower (reconstructed: the report gives no elevator actuator; only the
+  rudder's, sheet 3.16, has a rate limit), whose shaft is the surface 2 de the cards
+  read.  A follower adds without inverting, so with the damper out 2 de is the pilot's
+  volts bit for bit.
   57.3/V is formed by a division loop: a high-gain amplifier balances Bz against
   V times its own output (reconstructed: the report names no 1/V servo).
 
@@ -24,7 +30,9 @@ constants:
   QS: 0.7 x 2116 x 1225     # 0.7 P0 S: lb of force per unit coefficient and per unit M^2 P/P0
 
 nets:                       # scale: only where the name carries none (card wipers need no line)
-  2de:       {quantity: de, unit: deg}
+  2dep:      {quantity: de, unit: deg}                  # the pilot's elevator command
+  2ded:      {quantity: de damper, unit: deg}           # the pitch damper's (sheet 3.21)
+  2de:       {quantity: de surface, unit: deg}          # the elevator surface
   2a:        {quantity: alpha, unit: deg}
   -2a:       {quantity: alpha, unit: deg}
   -2adot:    {quantity: alphadot, unit: deg/s}
@@ -51,8 +59,15 @@ blocks:
   - name: DE
     kind: input
     signal: {constant: 0}
+    out: 2dep
+    source: "the pilot's elevator, 2 V per degree"
+  - name: ACT_E
+    kind: servo
+    in:
+      2dep: 1               # the pilot's command
+      2ded: 1               # the pitch damper's (sheet 3.21)
     out: 2de
-    source: "elevator, 2 V per degree (cards 4, 16)"
+    source: "reconstructed: the elevator actuator, an ideal follower of pilot + damper: the surface 2 de (cards 4, 16)"
   - name: I_A
     kind: integrator
     in:

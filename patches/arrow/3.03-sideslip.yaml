@@ -12,6 +12,10 @@ notes: |
   Load resistors are the card table's values set exactly (0.99791 for 1.0,
   2.00058 for 2.0, 4.98956 for 5.0 into Y/10,000): the printed scales are rounded.
   Where the table's input sign cannot give sheet 1's equation the block says so.
+  The aileron (the surface chain of issue 8): the pilot's command 2 dap and the roll
+  damper's 2 dad (sheet 3.22, 0 V while it is out) are summed by the aileron actuator,
+  an ideal follower (reconstructed, as the elevator's on sheet 3.1), whose shaft is the
+  surface 2 da; with the damper out it is the pilot's volts bit for bit.
 
 # A card's load resistor is R = (card scale) x (volts per unit of its input) /
 # (volts per unit of the amplifier's output), times 57.3 for each angle the card's
@@ -25,7 +29,9 @@ constants:
   QS: 0.7 x 2116 x 1225     # 0.7 P0 S: lb of force per unit coefficient and per unit M^2 P/P0
 
 nets:                       # scale: only where the name carries none (card wipers need no line)
-  2da:       {quantity: da, unit: deg}
+  2dap:      {quantity: da, unit: deg}                  # the pilot's aileron command
+  2dad:      {quantity: da damper, unit: deg}           # the roll damper's (sheet 3.22)
+  2da:       {quantity: da surface, unit: deg}          # the aileron surface
   2b:        {quantity: beta, unit: deg}
   -2b:       {quantity: beta, unit: deg}
   -r:        {quantity: r, unit: deg/s}
@@ -44,8 +50,15 @@ blocks:
   - name: DA
     kind: input
     signal: {constant: 0}
+    out: 2dap
+    source: "the pilot's aileron, 2 V per degree"
+  - name: ACT_A
+    kind: servo
+    in:
+      2dap: 1               # the pilot's command
+      2dad: 1               # the roll damper's (sheet 3.22)
     out: 2da
-    source: "aileron, 2 V per degree"
+    source: "reconstructed: the aileron actuator, an ideal follower of pilot + damper: the surface 2 da"
   - name: I_B
     kind: integrator
     in:

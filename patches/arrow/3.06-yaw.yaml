@@ -8,6 +8,14 @@ notes: |
   The alpha terms of cards 30 and 34 are multiplied by alpha after their amplifiers
   (their outputs "-57.3 r'/20 alpha", "57.3 r'/2x10").  Load resistors set exactly
   (1.79775, 0.49938, 1.99750, 4.99376, 5.00111, 3.99952 for 1.8, 0.5, 2.0, 5.0, 5.0, 4.0).
+  The rudder: the pilot's command 2 drp goes to the rudder circuit of sheet 3.16 (with
+  the yaw dampers' command, the travel limit and the actuator), whose output is the
+  surface 2 dr the cards read.
+  "GYRO CKT." (this sheet's drawing, R. A. Irwin, 21 Nov 1957): the yaw-rate gyro of
+  the yaw dampers (sheet 3.23's drawing: "YAW RATE GYRO (INCLINATION 3.5 deg DOWN)").
+  Inclined 3.5 deg nose down in the plane of symmetry, it senses the rate about its
+  own axis, r cos 3.5 - p sin 3.5 (reconstructed sense: the stability-axis yaw rate at
+  3.5 deg of alpha, so that the damper does not fight a coordinated roll at cruise).
 
 # A card's load resistor is R = (card scale) x (volts per unit of its input) /
 # (volts per unit of the amplifier's output).  Into r'/10 the aerodynamic moment
@@ -29,7 +37,9 @@ constants:
   D: 1 - K1 x K2            # p' and r' solved together: 1 - k1 k2
 
 nets:                       # scale: only where the name carries none (card wipers need no line)
-  2dr:        {quantity: dr, unit: deg}
+  2drp:       {quantity: dr, unit: deg}                 # the pilot's rudder command
+  2dr:        {quantity: dr surface, unit: deg}         # the rudder surface (sheet 3.16)
+  rg:         {quantity: gyro yaw rate, unit: deg/s, scale: 1}
   r:          {quantity: r, unit: deg/s, scale: 1}
   -2drg22MPP: {quantity: dr g22 M^2 P/P0, unit: deg}
   -2drMPPe:   {quantity: dr (1 - f22 g22) M^2 P/P0, unit: deg}
@@ -47,8 +57,17 @@ blocks:
   - name: DR
     kind: input
     signal: {constant: 0}
-    out: 2dr
-    source: "rudder, 2 V per degree"
+    out: 2drp
+    source: "the pilot's rudder, 2 V per degree (to the rudder circuit, sheet 3.16)"
+
+  # GYRO CKT.: the yaw-rate gyro, inclined 3.5 deg nose down
+  - name: A_RG
+    kind: summer
+    in:
+      -r: 0.9981347984      # r cos 3.5 deg: cos(3.5 deg) to ten figures
+      p/4: 0.2441941581     # -p sin 3.5 deg, from p/4: 4 sin(3.5 deg) to ten figures
+    out: rg
+    source: "sheet 3.6 GYRO CKT. and sheet 3.23's YAW RATE GYRO (INCLINATION 3.5 deg DOWN): r cos 3.5 - p sin 3.5"
 
   # the cards of Cn and their excitations
   - name: C27

@@ -58,17 +58,21 @@ def compute() -> dict:
     for name, t_end in SCENARIOS:
         sc = load_scenario(ROOT / "examples" / f"{name}.yaml")
         sc.t_end = t_end
+        if hasattr(sc, "dampers"):          # since issue 8: today's machine is the one with the dampers out
+            sc.dampers = ()
         flight = fly(sc, progress=False)
         out[name] = recording_digest(flight.recording)
         if name == "arrow_elevator_doublet":
             v = flight.machine.settle("IC", set=flight.settings)
             names = sorted(v)
-            out["arrow-static-reading"] = {"nets": names, "digest": digest([v[n] for n in names])}
+            out["arrow-static-reading"] = {"nets": names, "digest": digest([v[n] for n in names]),
+                                           "volts": v}
     return out
 
 
 if __name__ == "__main__":
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     cases = compute()
+    cases["arrow-static-reading"].pop("volts")
     (HERE / "golden.json").write_text(json.dumps({"commit": commit, "cases": cases}, indent=1) + "\n")
     print(f"{len(cases)} cases fingerprinted at {commit}", file=sys.stderr)
