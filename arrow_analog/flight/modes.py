@@ -1,36 +1,80 @@
-"""Modes: the equations linearized about trim, their eigenvalues named.
+"""Modes: the equations linearized about trim, their eigenvalues named by what moves in them.
 
 The Jacobian of the state derivatives is taken by central differences
-about the trim state.  In wings-level trim the longitudinal states (V, α,
-q, θ, h) and the lateral ones (β, p, r, φ, ψ) do not couple, so each block's
-eigenvalues are named on their own: longitudinally the faster complex pair
-is the short period, the slower the phugoid, the real root near zero the
-height mode; laterally the complex pair is the Dutch roll, the fast real
-root the roll subsidence, the slow one the spiral, and the zero root the
-heading (ψ does not feed back).
+about the trim state: the reference's (:func:`jacobian`, :func:`modes`), or
+the patch's own, the machine settled in OP mode about the trim
+(:func:`patch_jacobian`, :func:`patch_modes`).
 
-:func:`modes` takes the reference's Jacobian; :func:`patch_modes` the patch's
-own, the machine settled in OP mode about the trim (:func:`patch_jacobian`).
+Each eigenvalue is named from its eigenvector's content, read as
+*participation factors*: for mode i and state k, ``|R_ki L_ik|`` with R the
+right and L the left eigenvectors, normalized to sum to 1 over the states.
+They are free of the states' units (a state in volts or in degrees takes
+the same share), and they say which states a mode is made of.  The roll and
+yaw rates are first turned into stability axes (through the trim's α), so
+that a roll about the flight path counts as roll at high α too.  Then:
+
+* longitudinal (most of the share in V, α, q, θ, h): a pair made of α and q
+  is the **short period**, one of V, θ and h the **phugoid**; a real root of
+  α and q a **pitch subsidence**, of h the **height mode**, of V the **speed mode**;
+* lateral (β, p, r, φ, ψ): the **heading** is ψ alone (it feeds nothing back);
+  a real root whose largest share is the stability-axis roll rate is the
+  **roll subsidence** (**roll divergence** if unstable); a coordinated one
+  (sideslip under :data:`SIDESLIP_SHARE`, bank at least :data:`BANK_SHARE`)
+  the **spiral**; any other is a yawing one: a **yaw subsidence** (a Dutch
+  roll split into real roots, or the yaw damper's yaw-rate mode) or, unstable,
+  a **directional divergence**.  A pair whose largest share is
+  roll rate is a **roll–yaw oscillation** (the roll subsidence coupled into
+  the Dutch roll, as past M 2 at altitude); otherwise it is the **Dutch roll**
+  if sideslip takes part, else a **roll–spiral oscillation**;
+* the augmentation (sheets 3.16, 3.23): a root made mostly of its states is
+  named by the largest: the **gyro washout**, the **accelerometer lag**, the
+  **rudder actuator**.
+
+A root with a positive real part is marked *unstable* wherever it is printed.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .arrow import settings, state_integrators
-from .reference import LATERAL, LONGITUDINAL, STATE, Reference
+from .reference import AUGMENTED, LATERAL, LONGITUDINAL, STATE, Reference
 from .trim import Trim
 
 #: a step for each state in the central differences
 _STEPS = {"V": 0.1, "alpha": 1e-3, "beta": 1e-3, "p": 1e-3, "q": 1e-3, "r": 1e-3,
-          "phi": 1e-3, "theta": 1e-3, "psi": 1e-3, "h": 1.0}
+          "phi": 1e-3, "theta": 1e-3, "psi": 1e-3, "h": 1.0,
+          "gyro lag": 1e-3, "ny lag": 1e-5, "rudder actuator": 1e-3}
+#: the sideslip's share above which a lateral root is a yawing one (Dutch roll, directional), below
+#: which it is a coordinated one (spiral, roll-spiral)
+SIDESLIP_SHARE = 0.1
+#: the bank angle's share a coordinated real root (the spiral) has at least
+BANK_SHARE = 0.25
+#: a real part above this is unstable (1/s); the heading's exact zero is neutral
+UNSTABLE = 1e-7
+#: how each state is printed in a mode's content
+_SYMBOL = {"V": "V", "alpha": "α", "q": "q", "theta": "θ", "h": "h", "beta": "β", "p": "p", "r": "r",
+           "phi": "φ", "psi": "ψ", "gyro lag": "lag", "ny lag": "ny", "rudder actuator": "δr"}
+_AUG_NAMES = {"gyro lag": "gyro washout", "ny lag": "accelerometer lag", "rudder actuator": "rudder actuator"}
+#: the order modes are listed in
+ORDER = ("short period", "phugoid", "pitch subsidence", "height mode", "speed mode", "Dutch roll",
+         "roll–yaw oscillation", "roll–spiral oscillation", "roll subsidence", "roll divergence",
+         "yaw subsidence", "directional divergence", "spiral", "heading", "gyro washout",
+         "accelerometer lag", "rudder actuator")
 
 
 @dataclass(frozen=True)
 class Mode:
+    """A root of the linearized equations (one of a complex pair), its name and its content.
+
+    ``content`` is ``((state, share), ...)``: its participation factors, largest first.
+    """
+
     name: str
     eigenvalue: complex
+    content: tuple = ()
 
     @property
     def wn(self) -> float:
@@ -40,25 +84,62 @@ class Mode:
     def zeta(self) -> float:
         return -self.eigenvalue.real / abs(self.eigenvalue) if self.eigenvalue != 0 else float("nan")
 
+    @property
+    def oscillatory(self) -> bool:
+        return abs(self.eigenvalue.imag) > 1e-9
+
+    @property
+    def unstable(self) -> bool:
+        return self.eigenvalue.real > UNSTABLE
+
+    @property
+    def time_constant(self) -> float:
+        """-1/λ for a stable real root, s."""
+        return -1.0 / self.eigenvalue.real
+
+    @property
+    def time_to_double(self) -> float:
+        """ln 2/λ for an unstable real root (of an unstable pair, its envelope's), s."""
+        return math.log(2.0) / self.eigenvalue.real
+
+    def cell(self) -> str:
+        """The root in a few words: λ, and ζ and ωn, or a time constant or the time to double."""
+        lam = self.eigenvalue
+        if self.oscillatory:
+            return f"{lam.real:+.4f} ±{abs(lam.imag):.4f}j  ζ {self.zeta:+.3f} ωn {self.wn:.3f}"
+        if not self.unstable and lam.real > -UNSTABLE:
+            return f"{lam.real:+.4f}  neutral"
+        if self.unstable:
+            return f"{lam.real:+.4f}  doubles in {self.time_to_double:.2f} s"
+        return f"{lam.real:+.4f}  τ {self.time_constant:.2f} s"
+
+    def shares(self, n: int = 2) -> str:
+        return " ".join(f"{_SYMBOL.get(k, k)} {100 * v:.0f}%" for k, v in self.content[:n])
+
     def describe(self) -> str:
         lam = self.eigenvalue
-        if abs(lam.imag) > 1e-9:
+        flag = "  unstable" if self.unstable else ""
+        if self.oscillatory:
             period = 2 * np.pi / abs(lam.imag)
-            return (f"{self.name:<14}{lam.real:>+10.4f} ±{abs(lam.imag):.4f}j  ωn {self.wn:8.4f} rad/s  "
+            body = (f"{lam.real:>+10.4f} ±{abs(lam.imag):.4f}j  ωn {self.wn:8.4f} rad/s  "
                     f"ζ {self.zeta:+.4f}  period {period:8.2f} s")
-        if lam.real == 0:
-            return f"{self.name:<14}{lam.real:>+10.4f}{'':>10}  neutral"
-        tc = -1.0 / lam.real
-        what = "time constant" if tc > 0 else "doubling time"
-        return f"{self.name:<14}{lam.real:>+10.4f}{'':>10}  {what} {abs(tc):10.2f} s"
+        elif not self.unstable and lam.real > -UNSTABLE:
+            body = f"{lam.real:>+10.4f}{'':>10}  neutral"
+        elif self.unstable:
+            body = f"{lam.real:>+10.4f}{'':>10}  time to double {self.time_to_double:10.2f} s"
+        else:
+            body = f"{lam.real:>+10.4f}{'':>10}  time constant {self.time_constant:10.2f} s"
+        content = f"  [{self.shares()}]" if self.content else ""
+        return f"{self.name:<24}{body}{flag}{content}"
 
 
 def jacobian(ref: Reference, tr: Trim) -> np.ndarray:
-    x0 = tr.state
+    """The reference's Jacobian at the trim, over its states (:attr:`Reference.states`)."""
     u = tr.controls
-    n = len(STATE)
+    x0 = ref.full_state(tr.state, u)
+    n = len(x0)
     J = np.zeros((n, n))
-    for j, name in enumerate(STATE):
+    for j, name in enumerate(ref.states):
         dx = np.zeros(n)
         dx[j] = _STEPS[name]
         J[:, j] = (ref.derivatives(x0 + dx, u) - ref.derivatives(x0 - dx, u)) / (2 * dx[j])
@@ -89,48 +170,121 @@ def patch_jacobian(machine, x_volts, settings: dict, step: float = 1e-3, states=
 
 
 def modes(ref: Reference, tr: Trim) -> list[Mode]:
-    """The modes of the reference at a trim."""
-    return modes_of(jacobian(ref, tr), STATE)
+    """The modes of the reference at a trim (with its dampers, if it has any)."""
+    return modes_of(jacobian(ref, tr), ref.states, alpha=tr.alpha)
 
 
-def patch_modes(machine, tr: Trim) -> list[Mode]:
-    """The modes of the patch itself, linearized about the trim (see :func:`patch_jacobian`)."""
-    st = settings(machine, tr.state, tr.controls)
+def patch_modes(machine, tr: Trim, dampers=()) -> list[Mode]:
+    """The modes of the patch itself, linearized about the trim (see :func:`patch_jacobian`).
+
+    ``dampers`` are the augmentation's switches put in (:data:`~.reference.DAMPERS`);
+    with any in, the augmentation's integrators are states too.
+    """
+    names = STATE + AUGMENTED if dampers else STATE
+    st = settings(machine, tr.state, tr.controls, dampers=dampers)
     par = machine.par.copy()
     for k, v in st.items():
         machine.set(k, v, par)
     x = machine.program.initial_state(par)
-    integrators = state_integrators(machine.patch)
-    states = [machine.program.state_of[integrators[name][0]] for name in STATE]
-    return modes_of(patch_jacobian(machine, x, st, states=states), STATE)
+    integrators = state_integrators(machine.patch, names)
+    states = [machine.program.state_of[integrators[name][0]] for name in names]
+    J = patch_jacobian(machine, x, st, states=states)
+    scale = np.array([machine.net(integrators[name][1]).scale for name in names])
+    return modes_of(J / scale[:, None] * scale[None, :], names, alpha=tr.alpha)
 
 
-def modes_of(J, names) -> list[Mode]:
-    """The modes named from a Jacobian whose rows and columns are the states ``names``."""
+def participation(J, names, alpha: float = 0.0):
+    """(eigenvalues, participation factors P[state, mode]) of J, its p and r turned into stability axes."""
     names = list(names)
+    J = np.array(J, float)
+    if "p" in names and "r" in names:
+        ip, ir = names.index("p"), names.index("r")
+        a = math.radians(alpha)
+        T = np.eye(len(names))
+        T[ip, ip], T[ip, ir], T[ir, ip], T[ir, ir] = math.cos(a), math.sin(a), -math.sin(a), math.cos(a)
+        J = T @ J @ np.linalg.inv(T)
+    lam, R = np.linalg.eig(J)
+    L = np.linalg.inv(R)
+    P = np.abs(R * L.T)
+    return lam, P / P.sum(axis=0)
+
+
+def modes_of(J, names, alpha: float = 0.0) -> list[Mode]:
+    """The modes named from a Jacobian whose rows and columns are the states ``names`` (engineering units)."""
+    names = list(names)
+    lam, P = participation(J, names, alpha)
     out = []
-    long_ = [names.index(n) for n in LONGITUDINAL if n in names]
-    lat = [names.index(n) for n in LATERAL if n in names]
-    if long_:
-        lam = np.linalg.eigvals(J[np.ix_(long_, long_)])
-        pairs = sorted([l for l in lam if l.imag > 1e-9], key=abs, reverse=True)
-        reals = sorted([l.real for l in lam if abs(l.imag) <= 1e-9], key=abs, reverse=True)
-        for i, l in enumerate(pairs):
-            out.append(Mode(["short period", "phugoid"][i] if i < 2 else f"oscillation {i + 1}", complex(l)))
-        for i, r in enumerate(reals):
-            out.append(Mode("height mode" if i == len(reals) - 1 else "real root", complex(r)))
-    if lat:
-        lam = np.linalg.eigvals(J[np.ix_(lat, lat)])
-        pairs = [l for l in lam if l.imag > 1e-9]
-        reals = sorted([l.real for l in lam if abs(l.imag) <= 1e-9], key=abs, reverse=True)
-        for l in pairs:
-            out.append(Mode("Dutch roll", complex(l)))
-        named = ["roll subsidence", "spiral", "heading"]
-        for i, r in enumerate(reals):
-            name = "heading" if abs(r) < 1e-7 else (named[i] if i < 2 else "real root")
-            out.append(Mode(name, complex(0.0 if name == "heading" else r)))
-    return out
+    for i, l in enumerate(lam):
+        if l.imag < -1e-9:
+            continue
+        share = dict(zip(names, P[:, i]))
+        content = tuple(sorted(((k, float(v)) for k, v in share.items()), key=lambda kv: -kv[1]))
+        name = _name(complex(l), share)
+        out.append(Mode(name, complex(0.0) if name == "heading" else complex(l), content))
+    return sorted(out, key=lambda m: (ORDER.index(m.name), -abs(m.eigenvalue)))
+
+
+def _name(lam: complex, share: dict) -> str:
+    oscillatory = abs(lam.imag) > 1e-9
+    aug = {k: share.get(k, 0.0) for k in AUGMENTED}
+    if sum(aug.values()) > 0.5:
+        return _AUG_NAMES[max(aug, key=aug.get)]
+    lon = sum(share.get(k, 0.0) for k in LONGITUDINAL)
+    lat = sum(share.get(k, 0.0) for k in LATERAL)
+    if lon > lat:
+        pitch = (share.get("alpha", 0.0) + share.get("q", 0.0)) / lon
+        if oscillatory:
+            return "short period" if pitch > 0.5 else "phugoid"
+        if pitch > 0.5:
+            return "pitch subsidence"
+        return "height mode" if share.get("h", 0.0) >= share.get("V", 0.0) else "speed mode"
+    s = {k: share.get(k, 0.0) / lat for k in LATERAL}
+    if s["psi"] > 0.5:
+        return "heading"
+    roll_first = s["p"] >= max(s["beta"], s["r"], s["phi"])
+    if oscillatory:
+        if roll_first:
+            return "roll–yaw oscillation"
+        return "Dutch roll" if s["beta"] >= SIDESLIP_SHARE else "roll–spiral oscillation"
+    unstable = lam.real > UNSTABLE
+    if roll_first:
+        return "roll divergence" if unstable else "roll subsidence"
+    if s["beta"] < SIDESLIP_SHARE and s["phi"] >= BANK_SHARE:
+        return "spiral"
+    return "directional divergence" if unstable else "yaw subsidence"
 
 
 def modes_table(ms) -> str:
     return "\n".join(m.describe() for m in ms)
+
+
+def _keyed(ms):
+    """{row key: mode}, a repeated name numbered (``spiral``, ``spiral 2``)."""
+    out = {}
+    for m in ms:
+        key, k = m.name, 2
+        while key in out:
+            key, k = f"{m.name} {k}", k + 1
+        out[key] = m
+    return out
+
+
+def modes_side_by_side(columns: dict) -> str:
+    """One row per mode, one column per set of modes (``{"dampers none": modes, "dampers all": modes}``)."""
+    keyed = {title: _keyed(ms) for title, ms in columns.items()}
+    rows = []
+    for name in ORDER:
+        for title in keyed:
+            for key in keyed[title]:
+                if (key == name or key.rsplit(" ", 1)[0] == name and key.rsplit(" ", 1)[1].isdigit()) \
+                        and key not in rows:
+                    rows.append(key)
+    width = 47
+    lines = [f"{'':<26}" + "".join(f"{title:<{width}}" for title in columns)]
+    for key in rows:
+        cells = []
+        for title in columns:
+            m = keyed[title].get(key)
+            cells.append(f"{(m.cell() + ('  unstable' if m.unstable else '')) if m else '—':<{width}}")
+        lines.append(f"{key:<26}" + "".join(cells))
+    return "\n".join(line.rstrip() for line in lines)
