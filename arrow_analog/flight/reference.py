@@ -119,7 +119,7 @@ class Augmentation:
 
     pitch_gain: float = 0.45            # deg of elevator per deg/s of q (sheet 3.21)
     pitch_authority: float = 5.0        # deg
-    roll_gain: float = 0.3              # deg of aileron per deg/s of p (sheet 3.22)
+    roll_gain: float = 0.35             # deg of aileron per deg/s of p (sheet 3.22)
     roll_authority: float = 5.0         # deg
     k11: float = 0.25                   # lateral acceleration: 100 K11 deg of rudder per g (sheet 3.23)
     k12: float = 0.1                    # washed-out gyro yaw rate: 10 K12 deg per deg/s

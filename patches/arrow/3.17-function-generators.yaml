@@ -44,11 +44,22 @@ notes: |
    44  elastic_tail_moment_arm    MACH  C44    sheet 3.6
    45  Cl_p_R_M                   MACH  C45    sheet 3.5
    46  M_Cl_p_R_f26               MACH  C46    sheet 3.5
+   47  Ch_o_E                     MACH  C47    sheet 3.16
+   48  Ch_delta_E                 MACH  C48    sheet 3.16
+   49  Ch_alpha_E                 MACH  C49    sheet 3.16
+   50  Ch_o_A                     MACH  C50    sheet 3.16
+   51  Ch_delta_A                 MACH  C51    sheet 3.16
+   52  Ch_alpha_A                 MACH  C52    sheet 3.16
+   53  Ch_beta                    MACH  C53    sheet 3.16
+   54  Ch_delta_R                 MACH  C54    sheet 3.16
    55  M                          MACH  C55    sheet 3.9
    56  M                          MACH  C56    sheet 3.9
+   57  fM_over_M2_P0              MACH  C57    sheet 3.20
    58  alpha_0                    MACH  C58    sheet 3.1
    59  alpha_0_f2                 MACH  C59    sheet 3.1
    60  CM_delta_e2                MACH  C60    sheet 3.4
+   61  Ch_delta_A                 MACH  C61    sheet 3.16
+   62  Ch_alpha                   MACH  C62    sheet 3.16
    63  CY_alpha_beta              MACH  C63    sheet 3.3
    66  g1                         ALT   C66    sheet 3.1
    67  g3                         ALT   C67    sheet 3.1
@@ -79,8 +90,8 @@ notes: |
                of their command, so the follow-up loop is inside the element.
     12         f11: no equation of sheet 1 uses it (perhaps sheet 3.11/3.14).
     21, 22     the fin's own side force (-YV/10,000): not in sheet 1's equations.
-    47-54, 61, 62  hinge moments (elevator, aileron, rudder): the control-system
-               sheets (3.16, 3.20-3.25) that use them are not patched yet.
-    57         f(M) P0/M^2, impact pressure for the air-data display (sheet 3.20).
     90         a rho/a0 rho0 for p alpha': no term of sheet 1 needs it.
+  Cards of the sheets' own (taps and fractions on the block, not of the card set):
+    the variable-gain yaw damper's schedule (C_VG, on the M^2 P/P0 servo, sheet 3.24) and
+    the calibrated airspeed (C_CAS, on the qc servo, sheet 3.20).
 blocks: []

@@ -6,18 +6,19 @@ notes: |
   printed after that title block are the yaw damper's: sheet 3.23).
   The damper (reconstructed): a roll-rate gyro's p, through the gain pot P_KP, as an
   aileron command added to the pilot's by the aileron actuator (sheet 3.3):
-    da_damper = clamp(KP p, -+5 deg),  KP = 0.3 deg of aileron per deg/s,
+    da_damper = clamp(KP p, -+5 deg),  KP = 0.35 deg of aileron per deg/s,
   positive because positive aileron rolls left (card 43).  KP is chosen to hold the
   roll time constant at 0.5 s or less over the envelope points of the targets: the
-  airframe's is 0.36-0.97 s (0.97 s at M 0.3/5,000 ft, where the aileron is weakest: 0.36 s
-  with the damper); where the roll couples into the Dutch roll (M 2.5/60,000 ft) the
-  coupled pair decays with a time constant of 0.44 s.  The authority (+-5 deg,
-  reconstructed) stays clear of the doublets of the scenarios (under 4 deg asked).
+  airframe's is 0.36-0.97 s (0.97 s at M 0.3/5,000 ft, where the aileron is weakest: 0.31 s
+  with the dampers); where the roll couples into the Dutch roll (M 2.5/60,000 ft) the
+  coupled pair decays with a time constant of 0.45 s (0.48 s with KP = 0.3, hence 0.35).
+  The authority (+-5 deg, reconstructed) stays clear of the doublets of the scenarios
+  (under 4 deg asked).
   ENG_RD is the engage switch: 0 V out (the aileron is the pilot's, bit for bit),
   +100 V in.
 
 constants:
-  KP: 0.3                   # deg of aileron per deg/s of p (reconstructed)
+  KP: 0.35                  # deg of aileron per deg/s of p (reconstructed)
   AUTHORITY: 5              # deg (reconstructed)
 
 nets:                       # scale: only where the name carries none
