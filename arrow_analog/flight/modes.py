@@ -28,7 +28,8 @@ that a roll about the flight path counts as roll at high α too.  Then:
   if sideslip takes part, else a **roll–spiral oscillation**;
 * the augmentation (sheets 3.16, 3.23): a root made mostly of its states is
   named by the largest: the **gyro washout**, the **accelerometer lag**, the
-  **rudder actuator**.
+  **rudder actuator**; one shared by the last two (the accelerometer reads the
+  rudder's own side force) is the **rudder–accelerometer loop**.
 
 A root with a positive real part is marked *unstable* wherever it is printed.
 """
@@ -58,11 +59,17 @@ UNSTABLE = 1e-7
 _SYMBOL = {"V": "V", "alpha": "α", "q": "q", "theta": "θ", "h": "h", "beta": "β", "p": "p", "r": "r",
            "phi": "φ", "psi": "ψ", "gyro lag": "lag", "ny lag": "ny", "rudder actuator": "δr"}
 _AUG_NAMES = {"gyro lag": "gyro washout", "ny lag": "accelerometer lag", "rudder actuator": "rudder actuator"}
+#: the envelope points of the handling targets (issue 8): (Mach, ft)
+TARGET_POINTS = ((0.3, 5000.0), (0.5, 10000.0), (0.9, 30000.0), (1.2, 35000.0), (1.5, 40000.0),
+                 (2.0, 50000.0), (2.5, 60000.0))
+#: the targets: Dutch roll ζ, short period ζ at least; roll time constant, s, at most; an unstable
+#: spiral's time to double, s, at least
+TARGETS = {"Dutch roll": 0.30, "short period": 0.35, "roll": 0.5, "spiral": 20.0}
 #: the order modes are listed in
 ORDER = ("short period", "phugoid", "pitch subsidence", "height mode", "speed mode", "Dutch roll",
          "roll–yaw oscillation", "roll–spiral oscillation", "roll subsidence", "roll divergence",
          "yaw subsidence", "directional divergence", "spiral", "heading", "gyro washout",
-         "accelerometer lag", "rudder actuator")
+         "accelerometer lag", "rudder actuator", "rudder–accelerometer loop")
 
 
 @dataclass(frozen=True)
@@ -228,6 +235,8 @@ def _name(lam: complex, share: dict) -> str:
     oscillatory = abs(lam.imag) > 1e-9
     aug = {k: share.get(k, 0.0) for k in AUGMENTED}
     if sum(aug.values()) > 0.5:
+        if aug["gyro lag"] < max(aug["ny lag"], aug["rudder actuator"]) and min(aug["ny lag"], aug["rudder actuator"]) >= 0.25:
+            return "rudder–accelerometer loop"
         return _AUG_NAMES[max(aug, key=aug.get)]
     lon = sum(share.get(k, 0.0) for k in LONGITUDINAL)
     lat = sum(share.get(k, 0.0) for k in LATERAL)
@@ -252,6 +261,82 @@ def _name(lam: complex, share: dict) -> str:
     if s["beta"] < SIDESLIP_SHARE and s["phi"] >= BANK_SHARE:
         return "spiral"
     return "directional divergence" if unstable else "yaw subsidence"
+
+
+@dataclass(frozen=True)
+class Handling:
+    """What the handling targets read from a set of modes.
+
+    ``dutch_roll``: the least ζ of the Dutch-roll pairs (None: there is
+    none); ``lateral_pairs``: every oscillatory lateral pair; ``short_period``:
+    the least ζ of the short-period pairs (None: it is two real roots);
+    ``roll``: the roll subsidence's time constant, or, where the roll is
+    coupled into the Dutch roll, the roll-yaw pair's envelope, -1/Re λ
+    (None: no stable roll root); ``spiral``: its time constant (negative: the
+    time to double of an unstable one); ``unstable``: every unstable mode.
+    """
+
+    dutch_roll: float | None
+    lateral_pairs: tuple
+    short_period: float | None
+    pitch_real: bool
+    roll: float | None
+    spiral: float | None
+    unstable: tuple
+
+    def failures(self, targets=TARGETS) -> list[str]:
+        """The targets this misses, in words (empty: all met)."""
+        out = []
+        lateral_unstable = [m for m in self.unstable if m.name not in LONG_NAMES]
+        if self.dutch_roll is not None and self.dutch_roll < targets["Dutch roll"]:
+            out.append(f"Dutch roll ζ {self.dutch_roll:.3f} < {targets['Dutch roll']}")
+        if self.dutch_roll is None and (self.lateral_pairs or lateral_unstable):
+            out.append("no Dutch roll, but a lateral pair or an unstable lateral root")
+        if self.short_period is None and not self.pitch_real:
+            out.append("no short period")
+        if self.short_period is not None and self.short_period < targets["short period"]:
+            out.append(f"short period ζ {self.short_period:.3f} < {targets['short period']}")
+        if self.roll is None or self.roll > targets["roll"]:
+            out.append(f"roll time constant {self.roll} > {targets['roll']} s")
+        for m in self.unstable:
+            if m.name != "spiral":
+                out.append(f"{m.name} unstable ({m.cell()})")
+            elif m.time_to_double < targets["spiral"]:
+                out.append(f"spiral doubles in {m.time_to_double:.1f} s < {targets['spiral']} s")
+        return out
+
+    def text(self) -> dict:
+        """The four readings in words, for a table."""
+        def f(v, fmt):
+            return "—" if v is None else fmt.format(v)
+        sp = "two real" if self.short_period is None and self.pitch_real else f(self.short_period, "ζ {:.3f}")
+        spiral = ("—" if self.spiral is None else
+                  f"τ {self.spiral:.1f} s" if self.spiral > 0 else f"doubles in {-self.spiral:.1f} s")
+        dr = f(self.dutch_roll, "ζ {:.3f}")
+        if self.dutch_roll is None:
+            dr = "none" + (" (unstable roots)" if [m for m in self.unstable if m.name not in LONG_NAMES] else "")
+        return {"short period": sp, "Dutch roll": dr, "roll": f(self.roll, "τ {:.2f} s"), "spiral": spiral}
+
+
+#: the longitudinal modes' names
+LONG_NAMES = ("short period", "phugoid", "pitch subsidence", "height mode", "speed mode")
+
+
+def handling(ms) -> Handling:
+    """The readings of the handling targets from a list of modes (see :class:`Handling`)."""
+    by = {}
+    for m in ms:
+        by.setdefault(m.name, []).append(m)
+    dr = [m.zeta for m in by.get("Dutch roll", [])]
+    pairs = tuple(m for m in ms if m.oscillatory and m.name not in LONG_NAMES)
+    sp = [m.zeta for m in by.get("short period", [])]
+    roll = [m.time_constant for m in by.get("roll subsidence", [])]
+    if not roll:
+        roll = [-1.0 / m.eigenvalue.real for m in by.get("roll–yaw oscillation", []) if not m.unstable]
+    spiral = [m.time_constant if not m.unstable else -m.time_to_double for m in by.get("spiral", [])]
+    return Handling(dutch_roll=min(dr) if dr else None, lateral_pairs=pairs, short_period=min(sp) if sp else None,
+                    pitch_real="pitch subsidence" in by, roll=max(roll) if roll else None,
+                    spiral=spiral[0] if spiral else None, unstable=tuple(m for m in ms if m.unstable))
 
 
 def modes_table(ms) -> str:
