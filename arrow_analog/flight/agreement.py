@@ -8,13 +8,15 @@ in machine volts.
 """
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..signals import corners, signal_function
 from .arrow import state_integrators
-from .reference import Controls, Reference
+from .modes import TARGET_POINTS, handling, modes
+from .reference import DAMPERS, STATE, Controls, Reference
+from .trim import trim
 
 
 def reference_flight(ref: Reference, x0, trim_controls: Controls, inputs: dict, t) -> np.ndarray:
@@ -67,3 +69,102 @@ def agreement(flight, ref: Reference | None = None) -> dict:
         if net in rec.nets:
             out[name] = float(np.max(np.abs(rec.volts(net) - flight.machine.net(net).scale * X[:, j])))
     return out
+
+
+# --------------------------------------------------------------------------- the 1958 equations against the full ones
+#: the doublets flown to compare the equations: 1 deg of elevator, 2 deg of rudder (the scenarios' inputs)
+DOUBLETS = {"elevator": {"de": {"doublet": {"t": 1.0, "width": 1.0, "v": 1.0}}},
+            "rudder": {"dr": {"doublet": {"t": 1.0, "width": 1.0, "v": 2.0}}}}
+#: the states whose responses are compared, for each doublet
+RESPONSES = {"elevator": ("alpha", "q", "theta", "V", "h"), "rudder": ("beta", "p", "r", "phi", "psi")}
+
+
+@dataclass(frozen=True)
+class EquationsCost:
+    """What sheet 1's simplifications cost at one trim point: trims, modes and doublet responses of both.
+
+    ``peaks[(doublet, state)]`` is (the 1958 response's largest excursion from
+    its trim, the largest difference of the full equations' from it), each
+    response taken about its own trim, over ``t_end`` seconds.
+    """
+
+    mach: float
+    alt: float
+    trim_1958: object
+    trim_full: object
+    modes_1958: list
+    modes_full: list
+    peaks: dict
+
+
+def compare_equations(points=None, dampers=DAMPERS, ref: Reference | None = None, t_end: float = 20.0,
+                      progress=None) -> list[EquationsCost]:
+    """The reference with sheet 1's equations against ``equations: full``, at each (Mach, ft) of ``points``.
+
+    Each is trimmed on its own, linearized (its modes) and flown through the
+    doublets of :data:`DOUBLETS` with ``dampers`` in (all by default: the
+    aircraft as it flew; without them it diverges past M 2, and the doublets'
+    differences are those of two divergences).
+    """
+    base = (ref or Reference()).variant(dampers=dampers)
+    pair = {"1958": base.variant(equations="1958"), "full": base.variant(equations="full")}
+    points = TARGET_POINTS if points is None else points
+    t = np.linspace(0.0, t_end, int(round(t_end / 0.05)) + 1)
+    rows = []
+    for k, (mach, alt) in enumerate(points):
+        trims = {eq: trim(mach, alt, r) for eq, r in pair.items()}
+        ms = {eq: modes(r, trims[eq]) for eq, r in pair.items()}
+        peaks = {}
+        for name, inputs in DOUBLETS.items():
+            resp = {}
+            for eq, r in pair.items():
+                tr = trims[eq]
+                x0 = r.full_state(tr.state, tr.controls)
+                resp[eq] = reference_flight(r, x0, tr.controls, inputs, t)[:, :len(STATE)] - tr.state
+            for state in RESPONSES[name]:
+                j = STATE.index(state)
+                peaks[(name, state)] = (float(np.max(np.abs(resp["1958"][:, j]))),
+                                        float(np.max(np.abs(resp["full"][:, j] - resp["1958"][:, j]))))
+        rows.append(EquationsCost(mach, alt, trims["1958"], trims["full"], ms["1958"], ms["full"], peaks))
+        if progress:
+            progress(k + 1, len(points))
+    return rows
+
+
+_UNITS = {"alpha": "°", "q": "°/s", "theta": "°", "V": "ft/s", "h": "ft", "beta": "°", "p": "°/s", "r": "°/s",
+          "phi": "°", "psi": "°"}
+_SYMBOLS = {"alpha": "α", "q": "q", "theta": "θ", "V": "V", "h": "h", "beta": "β", "p": "p", "r": "r", "phi": "φ",
+            "psi": "ψ"}
+
+
+def equations_table(rows) -> str:
+    """The comparison as two text tables: trims and modes, then the doublets' peak differences.
+
+    Each cell of the first is "1958 / full"; each of the second is the
+    largest difference of the full equations' response from the 1958 one,
+    with the 1958 response's own largest excursion after it in brackets.
+    """
+    def pt(row):
+        return f"M {row.mach:g}, {row.alt / 1000:g}k ft"
+
+    head = ("point", "trim α °", "trim δe °", "short period", "Dutch roll", "roll", "spiral")
+    lines = ["trims and modes, 1958 / full:",
+             f"  {head[0]:<15}{head[1]:<17}{head[2]:<17}{head[3]:<23}{head[4]:<23}{head[5]:<19}{head[6]}"]
+    for row in rows:
+        a, b = row.trim_1958, row.trim_full
+        h58, hfull = handling(row.modes_1958).text(), handling(row.modes_full).text()
+        cells = [f"{a.alpha:.3f} / {b.alpha:.3f}", f"{a.de:.3f} / {b.de:.3f}"]
+        for k in ("short period", "Dutch roll", "roll", "spiral"):
+            first, second = h58[k], hfull[k]
+            if first[:2] in ("ζ ", "τ ") and second[:2] == first[:2]:
+                second = second[2:]                     # "ζ 0.703 / 0.702"
+            cells.append(f"{first} / {second}")
+        lines.append(f"  {pt(row):<15}{cells[0]:<17}{cells[1]:<17}{cells[2]:<23}{cells[3]:<23}{cells[4]:<19}{cells[5]}")
+    for name in DOUBLETS:
+        states = RESPONSES[name]
+        lines.append(f"{name} doublet, the largest difference full - 1958 [the 1958 response's largest excursion]:")
+        lines.append(f"  {'point':<15}" + "".join(f"{_SYMBOLS[st] + ' ' + _UNITS[st]:<20}" for st in states))
+        for row in rows:
+            cells = [f"{row.peaks[(name, st)][1]:.2g} [{row.peaks[(name, st)][0]:.3g}]" for st in states]
+            lines.append(f"  {pt(row):<15}" + "".join(f"{c:<20}" for c in cells))
+    return "\n".join(line.rstrip() for line in lines)
