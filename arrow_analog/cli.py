@@ -1,4 +1,4 @@
-"""The ``arrow-analog`` command: run, check, kinds, cards, trim, modes, envelope, scaling, bench.
+"""The ``arrow-analog`` command: run, check, kinds, cards, trim, modes, envelope, scaling, panel, bench.
 
 Every error about what it was given is an :class:`~arrow_analog.errors.AnalogError`,
 printed as one line (or a ``file:line: element: message`` list), never a traceback.
@@ -15,12 +15,14 @@ from .bench import main as bench_main
 from .cards import card_summary, load_cards
 from .elements import describe_kinds
 from .errors import AnalogError, PatchError
+from .flight.agreement import compare_equations, equations_table
 from .flight.arrow import load_arrow, settings
 from .flight.envelope import envelope_table, level_envelope
-from .flight.modes import modes, modes_table, patch_modes
-from .flight.reference import Reference
+from .flight.modes import modes, modes_side_by_side, modes_table, patch_modes
+from .flight.panel import DISPLAY_NETS, load_recording, panel_at, panel_gif, peak_time
+from .flight.reference import DAMPERS, Reference
 from .flight.scaling import scaling_report, scaling_survey
-from .flight.scenario import fly, is_scenario, load_scenario
+from .flight.scenario import fly, is_scenario, load_scenario, parse_dampers
 from .flight.trim import trim
 from .machine import load
 from .plots import draw_cards, envelope_figure, save, strip_chart
@@ -116,6 +118,11 @@ def _fly(args, path, default_job) -> int:
         sc.every = args.every
     if args.nets:
         sc.record = [n.strip() for n in args.nets.split(",")]
+    if args.dampers is not None:
+        sc.dampers = parse_dampers(args.dampers, "--dampers")
+    shown = list(sc.record)
+    if default_job and not args.nets:           # the panel's nets too, for the snapshot
+        sc.record = shown + [n for n in DISPLAY_NETS if n not in shown]
     ref = Reference()
     try:
         flight = fly(sc, ref, progress=True if args.progress else None, method=args.method,
@@ -126,15 +133,26 @@ def _fly(args, path, default_job) -> int:
     print(f"{path}: {sc.name}")
     print(tr.report())
     print("  machine settings: " + ", ".join(f"{k} = {v:.4f} V" for k, v in flight.settings.items()))
-    _print_modes(ref, tr, m)
-    print(f"flight: {len(m.patch.blocks)} blocks, {rec.method} at dt = {sc.dt:g} s for {sc.t_end:g} s ({rec.status})")
-    _print_table(rec, list(rec.nets))
+    _print_modes(ref, tr, m, sc.dampers)
+    print(f"flight: {len(m.patch.blocks)} blocks, {rec.method} at dt = {sc.dt:g} s for {sc.t_end:g} s ({rec.status}); "
+          f"dampers {_dampers_label(sc.dampers)}")
+    _print_table(rec, shown)
     print(rec.overload_report())
     out, plot = args.out, args.plot
     if default_job:
         out = out or free_name(Path("out") / f"{path.stem}.csv")
         plot = plot or free_name(Path("out") / f"{path.stem}.png")
-    return _write(args, rec, out, plot, list(rec.nets), sc.name, m)
+    code = _write(args, rec, out, plot, shown, sc.name, m)
+    if code == 0 and default_job and not args.nets:
+        at = peak_time(rec, shown)
+        snap, _ = panel_at(rec, free_name(Path("out") / f"{path.stem}-panel.png"), at, title=sc.name)
+        print(f"instrument panel at t = {at:g} s (the peak response): {snap}")
+    return code
+
+
+def _dampers_label(dampers) -> str:
+    dampers = tuple(dampers)
+    return "all" if dampers == DAMPERS else ("none" if not dampers else ",".join(dampers))
 
 
 def _write(args, rec, out, plot, nets, title, m) -> int:
@@ -215,23 +233,63 @@ def cmd_cards(args) -> int:
 
 def cmd_trim(args) -> int:
     ref = Reference()
+    if args.cmd == "modes" and args.compare_equations:
+        return _compare_equations(args, ref)
+    dampers = parse_dampers(args.dampers, "--dampers")
     tr = trim(args.mach, args.alt, ref)
     print(tr.report())
     if args.cmd == "trim":
-        st = settings(load_arrow(), tr.state, tr.controls)
-        print("machine settings (IC and input offsets, volts):")
+        st = settings(load_arrow(), tr.state, tr.controls, dampers=dampers)
+        print(f"machine settings (IC and input offsets, volts; dampers {_dampers_label(dampers)}):")
         for k, v in st.items():
             print(f"  {k:<12} {v:>10.4f}")
         return 0
-    _print_modes(ref, tr)
+    _print_modes(ref, tr, dampers=dampers)
     return 0
 
 
-def _print_modes(ref, tr, machine=None):
-    print("modes of the patch, linearized about the trim:")
-    print("  " + modes_table(patch_modes(machine or load_arrow(), tr)).replace("\n", "\n  "))
-    print("modes of the engineering reference, for comparison:")
-    print("  " + modes_table(modes(ref, tr)).replace("\n", "\n  "))
+def _print_modes(ref, tr, machine=None, dampers=DAMPERS):
+    machine = machine or load_arrow()
+    columns = {"dampers none": patch_modes(machine, tr, ())}
+    if tuple(dampers) not in ((), DAMPERS):
+        columns[f"dampers {_dampers_label(dampers)}"] = patch_modes(machine, tr, dampers)
+    columns["dampers all"] = patch_modes(machine, tr, DAMPERS)
+    print("modes of the patch, linearized about the trim, the augmentation out and in:")
+    print("  " + modes_side_by_side(columns).replace("\n", "\n  "))
+    print(f"modes of the engineering reference, dampers {_dampers_label(dampers)}, for comparison:")
+    print("  " + modes_table(modes(ref.variant(dampers=dampers), tr)).replace("\n", "\n  "))
+
+
+def _compare_equations(args, ref) -> int:
+    dampers = parse_dampers(args.dampers or "all", "--dampers")
+
+    def progress(k, n):
+        sys.stderr.write(f"\r  equations: {k}/{n} trim points")
+        sys.stderr.flush()
+        if k == n:
+            sys.stderr.write("\n")
+    rows = compare_equations(dampers=dampers, ref=ref, progress=progress)
+    print(f"sheet 1's equations (1958) against the full ones, the reference with dampers "
+          f"{_dampers_label(dampers)}; the doublets' responses about each trim over 20 s:")
+    print(equations_table(rows))
+    return 0
+
+
+def cmd_panel(args) -> int:
+    rec = load_recording(args.recording)
+    if args.gif:
+        gif = Path(args.gif)
+        if not may_write(gif, args.force):
+            return _fail(f"arrow-analog: {gif} exists; not overwritten (use --force, or another --gif)")
+        path, n = panel_gif(rec, gif, fps=args.fps, title=args.title or Path(args.recording).stem)
+        print(f"instrument panel, {n} frames at {args.fps:g} per second of flight: {path}")
+        return 0
+    out = Path(args.out) if args.out else free_name(Path("out") / f"{Path(args.recording).stem}-panel.png")
+    if not may_write(out, args.force):
+        return _fail(f"arrow-analog: {out} exists; not overwritten (use --force, or another --out)")
+    path, t = panel_at(rec, out, args.at, title=args.title or Path(args.recording).stem)
+    print(f"instrument panel at t = {t:g} s: {path}")
+    return 0
 
 
 def cmd_envelope(args) -> int:
@@ -274,6 +332,7 @@ def main(argv=None) -> int:
     r.add_argument("--out", help="write the recording (.csv or .npz)")
     r.add_argument("--plot", help="write a strip chart (.png)")
     r.add_argument("--halt-on-overload", action="store_true", help="stop at the first overload")
+    r.add_argument("--dampers", help=f"a scenario's dampers: all, none, or some of {','.join(DAMPERS)}")
     r.add_argument("--force", action="store_true", help="overwrite --out/--plot files that exist")
     r.add_argument("--progress", action="store_true", help="always show progress")
     r.set_defaults(func=cmd_run)
@@ -301,7 +360,21 @@ def main(argv=None) -> int:
         tp = sub.add_parser(name, help=what)
         tp.add_argument("--mach", type=float, default=0.9)
         tp.add_argument("--alt", type=float, default=30000.0, help="altitude, ft")
+        tp.add_argument("--dampers", default="all", help=f"all (default), none, or some of {','.join(DAMPERS)}")
+        if name == "modes":
+            tp.add_argument("--compare-equations", action="store_true",
+                            help="sheet 1's equations against the full ones at the envelope points")
         tp.set_defaults(func=cmd_trim)
+
+    pn = sub.add_parser("panel", help="the cockpit's instruments from a recording: a PNG at one time, or a GIF")
+    pn.add_argument("recording", help="a recording with the display nets (.csv or .npz)")
+    pn.add_argument("--at", type=float, help="the time to draw, s (default: the peak response)")
+    pn.add_argument("--gif", help="write an animated GIF of the whole run instead")
+    pn.add_argument("--fps", type=float, default=5.0, help="GIF frames per second of flight (default 5)")
+    pn.add_argument("--out", help="the PNG (default: out/RECORDING-panel.png, never overwritten)")
+    pn.add_argument("--title", help="a title (default: the recording's name)")
+    pn.add_argument("--force", action="store_true")
+    pn.set_defaults(func=cmd_panel)
 
     e = sub.add_parser("envelope", help="the level-flight envelope the cards allow: table and chart")
     e.add_argument("--plot", help="the chart's PNG (default: out/envelope.png, never overwritten)")
