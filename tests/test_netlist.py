@@ -268,14 +268,23 @@ blocks:
                    "p.yaml:8: A1: input c: give one of R (MΩ) or gain"]
 
 
-def test_the_arrow_program_is_bit_for_bit_what_the_original_sheets_compiled_to():
+#: the nets whose quantity issue 8 changed on purpose: the surfaces, now pilot + damper through an actuator
+_SURFACES = {"2de": "de surface", "2da": "da surface", "2dr": "dr surface"}
+
+
+def test_the_arrow_program_keeps_every_block_and_net_the_original_sheets_compiled_to():
+    # The sheets' rewrite in block style was held here to the original program bit for bit.  Issue 8
+    # put the surface chain and six sheets into the patch, so its program is not that one any more:
+    # what the kernel computed is now held bit for bit by test_golden (the scenarios with the dampers
+    # out); here, that nothing of the original patch went: every block, every net with its unit and
+    # exact scale (and its quantity, but for the three surfaces').
     from data.make_arrow_program import OUT, fingerprint
     want = json.loads(OUT.read_text())
     got = fingerprint(ARROW)
-    assert got["net_names"] == want["net_names"] and got["block_names"] == want["block_names"]
-    assert got["order_names"] == want["order_names"]
-    assert got["nets"] == want["nets"]                      # quantity, unit and the exact scale
-    assert got["arrays"] == want["arrays"], [f for f in want["arrays"] if got["arrays"][f] != want["arrays"][f]]
+    assert set(want["block_names"]) <= set(got["block_names"])
+    assert set(want["net_names"]) <= set(got["net_names"])
+    for name, (quantity, unit, scale) in want["nets"].items():
+        assert got["nets"][name] == [_SURFACES.get(name, quantity), unit, scale], name
 
 
 def test_the_arrow_sheets_write_only_what_their_names_do_not_say():
@@ -294,7 +303,7 @@ def test_the_arrow_sheets_write_only_what_their_names_do_not_say():
                 assert spec["scale"] != named and abs(spec["scale"] - named) <= 1e-9 * abs(named), (f.name, name)
             else:
                 agreed += 1
-    assert (counted, agreed) == (121, 119)
+    assert (counted, agreed) == (170, 168)
 
 
 _COMMENTED = re.compile(r"^\s*[^\s#][^#]*?(?::\s*|\{R:\s*|scale:\s*)(?P<num>-?\d*\.?\d+)\}*\s+#(?P<comment>.*)$")

@@ -170,11 +170,18 @@ class Reference:
             cards = load_cards("cg29")
         self.cards = cards
         self._tab = {}
+        groups = {}
         for n, c in cards.items():
             if not c.blank:
                 # what the card delivers, per unit of its scale: M x value on the damping cards
-                self._tab[n] = (np.asarray(c.taps, float).tolist(),
-                                (np.asarray(c.fractions, float) / c.scale).tolist())
+                vals = np.asarray(c.fractions, float) / c.scale
+                taps = np.asarray(c.taps, float).tolist()
+                self._tab[n] = (taps, vals.tolist())
+                groups.setdefault(tuple(taps), []).append((n, vals))
+        # the cards on one servo share its taps: each group is read at once, for every card of it
+        self._groups = [(list(taps), np.array([v for _, v in members])) for taps, members in groups.items()]
+        self._row = {n: (g, i) for g, members in enumerate(groups.values()) for i, (n, _) in enumerate(members)}
+        self._read = [(None, None)] * len(self._groups)
         self._configure(dampers, equations, augmentation or Augmentation())
 
     def _configure(self, dampers, equations, augmentation):
@@ -272,9 +279,11 @@ class Reference:
         Lift and drag resolved into body axes through α and β exactly (so the
         side force has its -D sin β), thrust along the body axis, gravity; V'
         the projection of the acceleration on the velocity, α' and β' the
-        flow angles' exact rates, h' the velocity's exact vertical component.
+        flow angles' exact rates, h' the velocity's exact vertical component;
+        angles turned into radians exactly, not by sheet 1's 57.3.  The
+        aerodynamic coefficients, cards and moments are sheet 1's in both.
         """
-        a, b = alpha / ac.DEG, beta / ac.DEG
+        a, b = math.radians(alpha), math.radians(beta)       # exactly, as the Euler angles are
         ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
         fx = L * sa - D * ca * cb
         fy = Y - D * sb
@@ -282,10 +291,9 @@ class Reference:
         ax_ = (fx + T) / ac.MASS - ac.G * sth
         ay = fy / ac.MASS + ac.G * cth * sph
         az = fz / ac.MASS + ac.G * cth * cph
-        pr, qr_, rr = p / ac.DEG, q / ac.DEG, r / ac.DEG
         Vdot = ax_ * ca * cb + ay * sb + az * sa * cb
-        adot = ac.DEG * (qr_ - math.tan(b) * (pr * ca + rr * sa) + (az * ca - ax_ * sa) / (V * cb))
-        bdot = ac.DEG * (pr * sa - rr * ca + (-ax_ * ca * sb + ay * cb - az * sa * sb) / V)
+        adot = q - math.tan(b) * (p * ca + r * sa) + math.degrees((az * ca - ax_ * sa) / (V * cb))
+        bdot = p * sa - r * ca + math.degrees((-ax_ * ca * sb + ay * cb - az * sa * sb) / V)
         hdot = V * (ca * cb * sth - sb * cth * sph - sa * cb * cth * cph)
         return fx, fy, fz, Vdot, adot, bdot, ay, hdot
 
@@ -293,22 +301,31 @@ class Reference:
         """Card n's function at x (Mach or feet), piecewise linear and clamped, as on the machine.
 
         The arithmetic is ``np.interp``'s, step for step (so the result is the
-        same to the bit), written for one point in plain Python: the equations
-        read some seventy cards per evaluation, and numpy's call costs more than
-        the interpolation.
+        same to the bit).  The equations read some seventy cards per evaluation,
+        on two servos: the cards of a servo are read together, once per shaft
+        position, and kept until the shaft moves.
         """
-        taps, vals = self._tab[n]
+        g, i = self._row[n]
         x = float(x)
+        at, row = self._read[g]
+        if at != x:                         # the servo has moved: read all its cards at once
+            row = self._read_group(g, x)
+            self._read[g] = (x, row)
+        return row[i]
+
+    def _read_group(self, g: int, x: float) -> list:
+        """Every card of group g at x, with np.interp's arithmetic (element by element, the same bits)."""
+        taps, V = self._groups[g]
         if x != x:
-            return x
+            return [x] * len(V)
         if x < taps[0]:
-            return vals[0]
+            return V[:, 0].tolist()
         if x >= taps[-1]:
-            return vals[-1]
+            return V[:, -1].tolist()
         j = bisect.bisect_right(taps, x) - 1
         if taps[j] == x:
-            return vals[j]
-        return (vals[j + 1] - vals[j]) / (taps[j + 1] - taps[j]) * (x - taps[j]) + vals[j]
+            return V[:, j].tolist()
+        return ((V[:, j + 1] - V[:, j]) / (taps[j + 1] - taps[j]) * (x - taps[j]) + V[:, j]).tolist()
 
     # ------------------------------------------------------------------ pieces
     def atmosphere(self, h):
@@ -461,6 +478,7 @@ class Reference:
             "CLalphaE": t["cla"], "CL": CL, "CL(alpha)": t["cl_alpha"], "CL^2": CL * CL,
             "CD": CD, "CM": cm, "CY": t["CY"], "Cn": t["Cn"], "Cl": t["Cl"], "T": t["T"],
             "L": t["L"], "D": t["D"], "Y": Y, "Fx/m": fx / ac.MASS, "Fz/m": fz / ac.MASS, "Y/m": Y / ac.MASS,
+            "Fy/m": t["fy"] / ac.MASS,
             "Vdot": Vdot, "alphadot": adot, "alphadot - q": adot - q,
             "57.3 Bz/V": ac.DEG / V * (ac.G * cth * cph - Vdot * alpha / ac.DEG + fz / ac.MASS),
             "57.3 By/V": ac.DEG / V * By, "p beta": p * beta, "alpha p": alpha * p, "qdot": t["qdot"],

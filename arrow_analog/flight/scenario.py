@@ -26,11 +26,13 @@ loaded patch is not edited.
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
+from ..cards import load_cards
 from ..errors import AnalogError
 from ..machine import Machine
 from ..netlist import Patch, load_patch
@@ -161,16 +163,47 @@ class Flight:
     start: object = None          # the state flown from: the trim, with any explicit ics
 
 
+#: sheets and card sets already read, by what they were read from: a scenario flies many times, and
+#: reading YAML takes a second a time (a sheet edited since is read again; a card file is not)
+_READ: dict = {}
+
+
+def _read(key, load):
+    if key not in _READ:
+        if len(_READ) > 8:
+            _READ.clear()
+        _READ[key] = load()
+    return _READ[key]
+
+
+def _patch_of(path) -> Patch:
+    path = Path(path)
+    files = sorted(path.glob("*.yaml")) if path.is_dir() else [path]
+    stamp = tuple((f.name, f.stat().st_mtime_ns, f.stat().st_size) for f in files if f.exists())
+    return _read(("patch", str(path.resolve()), stamp), lambda: load_patch(path))
+
+
+def _cards_of(patch: Patch):
+    if not any("card" in b.options for b in patch.blocks.values()):
+        return None
+    name = patch.card_set or "cg29"
+    return _read(("cards", name, os.environ.get("ARROW_ANALOG_CARDS")), lambda: load_cards(name))
+
+
+def _reference() -> Reference:
+    return _read(("reference",), Reference)
+
+
 def build_machine(patch, inputs: dict) -> Machine:
     """The patch (a path, or a loaded :class:`~arrow_analog.netlist.Patch`) compiled with the inputs' signals.
 
     ``inputs`` maps a control to its signal, in the control's units; each goes
     on the control's input block as an overlay: the patch is not edited.
     """
-    p = patch if isinstance(patch, Patch) else load_patch(patch)
+    p = patch if isinstance(patch, Patch) else _patch_of(patch)
     blocks = control_inputs(p)
     overlay = {blocks[name][0]: {"signal": sig, "units": "eng"} for name, sig in inputs.items()}
-    return Machine(compile_patch(p, inputs=overlay))
+    return Machine(compile_patch(p, cards=_cards_of(p), inputs=overlay))
 
 
 def set_up(sc: Scenario, ref=None):
@@ -181,7 +214,7 @@ def set_up(sc: Scenario, ref=None):
     with the scenario's dampers switched in (the trim is theirs too: at a
     wings-level trim they command nothing).
     """
-    tr = trim(sc.mach, sc.alt, ref or Reference())
+    tr = trim(sc.mach, sc.alt, ref or _reference())
     m = build_machine(sc.patch, sc.inputs)
     x0 = tr.state.copy()
     for name, value in sc.ics.items():

@@ -20,10 +20,10 @@ notes: |
   pilot's, bit for bit), +100 V in; settings(dampers) sets it.
 
 constants:
-  DELTA_OMEGA: 100          # the drawing's "delta/omega = 100" (meaning unknown; unused)
-  S_DE: 133                 # the drawing's "S_dE = 133" (unused)
-  S_DE2: 1                  # the drawing's "S_dE^2 = 1" (unused)
-  S_DE3: 10                 # the drawing's "S_dE^3 = 10" (unused)
+  DELTA_OMEGA: 100          # the drawing's delta/omega, as printed (meaning unknown; unused)
+  S_DE: 133                 # the drawing's S_dE, as printed (unused)
+  S_DE2: 1                  # the drawing's S_dE^2, as printed (unused)
+  S_DE3: 10                 # the drawing's S_dE^3, as printed (unused)
   KQ: 0.45                  # deg of elevator per deg/s of q (reconstructed)
   AUTHORITY: 5              # deg (reconstructed)
 

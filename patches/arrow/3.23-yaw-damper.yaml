@@ -112,7 +112,7 @@ blocks:
   - name: A_YFN
     kind: summer
     in:
-      2drf: 1               # inverter: G = 1 (the fixed gain)
+      2drf: 1               # inverter: the fixed gain, G of 1
     out: -2drf
     source: "reconstructed: inverter, the fixed-gain path"
   - name: SW_VG

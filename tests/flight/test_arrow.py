@@ -4,22 +4,32 @@ import pytest
 import yaml
 
 from arrow_analog.errors import PatchError
-from arrow_analog.flight.arrow import PATCH, control_inputs, settings, state_integrators
+from arrow_analog.flight.arrow import ENGAGED, PATCH, control_inputs, settings, state_integrators, switch_inputs
+from arrow_analog.flight.reference import AUGMENTED, DAMPERS
 from arrow_analog.flight.trim import trim
 from arrow_analog.netlist import loads
+
+STATE_AND_AUGMENTED = ("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "h") + AUGMENTED
 
 #: the maps as they were written by hand before they were read from the patch (the sheets' own names)
 HAND_WRITTEN_INTEGRATORS = {
     "V": ("I_V", "-V/50"), "alpha": ("I_A", "2a"), "beta": ("I_B", "2b"), "p": ("I_P", "p/4"),
     "q": ("I_Q", "2q"), "r": ("I_R", "r"), "phi": ("I_PH", "phi/2"), "theta": ("I_TH", "2th"),
     "psi": ("I_PS", "psi/2"), "h": ("I_H", "h/800")}
-HAND_WRITTEN_CONTROLS = {"de": ("DE", "2de"), "da": ("DA", "2da"), "dr": ("DR", "2dr"), "pla": ("PLA", "50pla")}
+HAND_WRITTEN_CONTROLS = {"de": ("DE", "2dep"), "da": ("DA", "2dap"), "dr": ("DR", "2drp"), "pla": ("PLA", "50pla")}
+#: the augmentation's states and switches, as sheets 3.16 and 3.21-3.24 name them
+HAND_WRITTEN_AUGMENTED = {"gyro lag": ("I_WO", "-rl"), "ny lag": ("I_NYL", "-10nyl"), "rudder actuator": ("I_DR", "2dra")}
+HAND_WRITTEN_SWITCHES = {"pitch": ("ENG_PD", "eng_pitch"), "roll": ("ENG_RD", "eng_roll"), "yaw": ("ENG_YD", "eng_yaw"),
+                         "yaw-variable": ("ENG_VY", "eng_yawvar"), "rudder-actuator": ("ENG_RA", "eng_ract")}
 
 
 def test_the_maps_read_from_the_quantities_are_the_sheets_names(arrow):
     # in order too: the settings (and so the machine settings printed) follow it
     assert list(state_integrators(arrow.patch).items()) == list(HAND_WRITTEN_INTEGRATORS.items())
     assert list(control_inputs(arrow.patch).items()) == list(HAND_WRITTEN_CONTROLS.items())
+    both = state_integrators(arrow.patch, STATE_AND_AUGMENTED)
+    assert {k: both[k] for k in AUGMENTED} == HAND_WRITTEN_AUGMENTED
+    assert switch_inputs(arrow.patch) == HAND_WRITTEN_SWITCHES
 
 
 def test_a_state_missing_or_found_twice_is_named():
@@ -49,7 +59,21 @@ def test_settings_put_the_integrators_on_the_state(ref, arrow):
     assert st["I_A.ic"] == pytest.approx(2 * tr.alpha) and st["I_V.ic"] == pytest.approx(-tr.V / 50)
     assert st["I_H.ic"] == pytest.approx(40000 / 800) and st["I_TH.ic"] == pytest.approx(2 * tr.theta)
     assert st["PLA.offset"] == pytest.approx(50 * tr.pla) and st["DE.offset"] == pytest.approx(2 * tr.de)
-    assert len(st) == 14                  # ten ICs and four control offsets
+    # ten ICs, the augmentation's three at their trim values, four control offsets, five switches (out)
+    assert len(st) == 22
+    assert (st["I_WO.ic"], st["I_NYL.ic"], st["I_DR.ic"]) == (0.0, 0.0, 2 * tr.controls.dr)
+    assert [st[f"{b}.offset"] for b, _ in HAND_WRITTEN_SWITCHES.values()] == [0.0] * 5
+
+
+def test_settings_switch_the_dampers_named_in_and_refuse_an_unknown_one(arrow, trim_09):
+    tr = trim_09
+    st = settings(arrow, tr.state, tr.controls, dampers=("pitch", "yaw"))
+    assert {d: st[f"{b}.offset"] for d, (b, _) in HAND_WRITTEN_SWITCHES.items()} == {
+        "pitch": ENGAGED, "roll": 0.0, "yaw": ENGAGED, "yaw-variable": 0.0, "rudder-actuator": 0.0}
+    every = settings(arrow, tr.state, tr.controls, dampers=DAMPERS)
+    assert [every[f"{b}.offset"] for b, _ in HAND_WRITTEN_SWITCHES.values()] == [ENGAGED] * 5
+    with pytest.raises(PatchError, match="unknown damper 'pich'"):
+        settings(arrow, tr.state, tr.controls, dampers=("pich",))
 
 
 def test_sheet_3_17_lists_every_card_the_patch_uses(arrow):

@@ -1,7 +1,10 @@
 """Modes: the reference's against its own time response, and the patch's against the reference's."""
 import numpy as np
+import pytest
 
-from arrow_analog.flight.modes import jacobian, modes, patch_modes
+from arrow_analog.flight.modes import LONG_NAMES, Mode, jacobian, modes, modes_side_by_side, patch_modes
+from arrow_analog.flight.reference import DAMPERS, STATE
+from arrow_analog.flight.trim import trim
 
 
 def test_modes_predict_the_nonlinear_time_response(ref, trim_09):
@@ -32,3 +35,59 @@ def test_the_patch_linearized_has_the_references_modes(ref, arrow, trim_09):
                                       "roll subsidence", "spiral", "heading"}
     for name in want:
         assert abs(got[name] - want[name]) < 5e-3 * abs(want[name]) + 1e-5, name
+
+
+def _participation_of(ref, tr, mode):
+    """The mode's participation factors, computed here from the Jacobian in stability axes (not the module's)."""
+    J = jacobian(ref, tr)
+    a = np.radians(tr.alpha)
+    T = np.eye(len(J))
+    T[3, 3], T[3, 5], T[5, 3], T[5, 5] = np.cos(a), np.sin(a), -np.sin(a), np.cos(a)
+    lam, R = np.linalg.eig(T @ J @ np.linalg.inv(T))
+    k = int(np.argmin(np.abs(lam - mode.eigenvalue)))
+    P = np.abs(R[:, k] * np.linalg.inv(R)[k, :])
+    return dict(zip(STATE, P / P.sum()))
+
+
+def test_past_mach_2_the_modes_are_named_by_what_moves_in_them(ref):
+    # open loop, the airframe alone: at M 2.2/50,000 ft the Dutch roll has split into real roots and
+    # at M 2.5/60,000 ft the roll has coupled into it; no root is an unnamed "real root", no positive one a
+    # "subsidence", and each name is the largest share its eigenvector gives (computed here independently)
+    for point, want in (((2.2, 50000.0), {"roll subsidence", "yaw subsidence", "directional divergence", "spiral"}),
+                        ((2.5, 60000.0), {"roll–yaw oscillation", "directional divergence", "spiral"})):
+        tr = trim(*point, ref)
+        ms = modes(ref, tr)
+        lateral = {m.name for m in ms if m.name not in LONG_NAMES and m.name != "heading"}
+        assert lateral == want, point
+        for m in ms:
+            assert "real root" not in m.name
+            assert m.unstable == (m.eigenvalue.real > 1e-7)
+            assert ("unstable" in m.describe()) == m.unstable
+            if m.unstable:
+                assert "subsidence" not in m.name
+                assert ("time to double" in m.describe()) != m.oscillatory
+            share = _participation_of(ref, tr, m)
+            lat = {k: share[k] for k in ("beta", "p", "r", "phi")}
+            if m.name in ("roll subsidence", "roll–yaw oscillation"):
+                assert max(lat, key=lat.get) == "p", (point, m.name, lat)
+            if m.name == "directional divergence":
+                assert lat["beta"] / sum(lat.values()) >= 0.1 and max(lat, key=lat.get) in ("beta", "r")
+            if m.name == "spiral":
+                assert lat["beta"] / sum(lat.values()) < 0.1 and max(lat, key=lat.get) == "phi"
+
+
+def test_the_time_to_double_is_ln_2_over_lambda():
+    m = Mode("spiral", complex(0.1, 0.0))
+    assert m.time_to_double == pytest.approx(np.log(2) / 0.1) and "6.93 s" in m.describe()
+
+
+def test_the_side_by_side_table_rows_each_mode_once_with_a_dash_where_a_column_has_none(ref, arrow, trim_09):
+    none, every = patch_modes(arrow, trim_09, ()), patch_modes(arrow, trim_09, DAMPERS)
+    text = modes_side_by_side({"dampers none": none, "dampers all": every}).splitlines()
+    assert text[0].split() == ["dampers", "none", "dampers", "all"]
+    rows = {line[:26].strip(): line[26:] for line in text[1:]}
+    assert set(rows) >= {"short period", "Dutch roll", "roll subsidence", "spiral", "heading", "pitch subsidence"}
+    assert rows["short period"].rstrip().endswith("—")           # the pitch damper makes it two real roots
+    assert "ζ +0.012" in rows["Dutch roll"] and "ζ +0.75" in rows["Dutch roll"]
+    # the augmentation's own roots (its states) appear only with the dampers in
+    assert rows["rudder–accelerometer loop"].lstrip().startswith("—")

@@ -1,5 +1,6 @@
 """The engineering-units reference: its card lookup, its rates, its integration."""
 import numpy as np
+import pytest
 
 from arrow_analog.flight.reference import STATE, Controls
 
@@ -53,3 +54,34 @@ def test_constant_controls_need_no_step_limit(ref, trim_09):
     moved = np.ptp(limited, axis=0)
     assert np.all(moved[:8] > 0.1) and moved[9] > 100.0         # the flight really moved (psi barely)
     assert np.max(np.abs(free - limited) / np.maximum(moved, 1.0)) < 1e-7
+
+
+def test_the_full_equations_level_flight_keeps_theta_equal_to_alpha(ref):
+    # at M 0.3, 5,000 ft (alpha near 11 deg) level flight is h' = 0: sheet 1's small-angle h' makes it
+    # tan theta = alpha/57.3, the exact one theta = alpha; and the exact resolution of lift needs more alpha
+    from arrow_analog.flight.trim import trim
+    old, full = trim(0.3, 5000.0, ref), trim(0.3, 5000.0, ref.variant(equations="full"))
+    assert np.tan(np.radians(old.theta)) == pytest.approx(old.alpha / 57.3, rel=1e-9)
+    assert full.theta == pytest.approx(full.alpha, abs=1e-9)
+    # lift's normal component L cos alpha: about 1 - cos 11 deg = 1.8 % short, made up by CL_alpha
+    assert full.alpha - old.alpha == pytest.approx(0.0184 * old.CL / (ref.lift(0.3, 5000.0, 1.0, 0.0)[2] / 57.3),
+                                                   rel=0.15)
+
+
+def test_the_full_equations_side_force_has_minus_d_sin_beta(ref, trim_09):
+    # sheet 1 resolves lift and drag through alpha only: its body side force is the side force Y alone
+    x = trim_09.state + np.array([0, 0, 4.0, 0, 0, 0, 0, 0, 0, 0])
+    u = trim_09.controls
+    old, full = ref.signals(x, u), ref.variant(equations="full").signals(x, u)
+    assert old["Fy/m"] == old["Y/m"] == full["Y/m"]
+    assert full["Fy/m"] - old["Fy/m"] == pytest.approx(-old["D"] * np.sin(np.radians(4.0)) / 1710.0, rel=1e-12)
+    assert abs(full["betadot"] - old["betadot"]) > 0.01                  # and beta' feels it
+
+
+def test_a_damper_needs_a_name_the_reference_knows(ref):
+    with pytest.raises(ValueError, match="unknown damper 'pich'"):
+        ref.variant(dampers=("pich",))
+    with pytest.raises(ValueError, match="equations"):
+        ref.variant(equations="1959")
+    assert ref.variant(dampers=("yaw",)).states[-3:] == ("gyro lag", "ny lag", "rudder actuator")
+    assert len(ref.states) == 10

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from arrow_analog.flight.arrow import DEFAULT_RECORD, PATCH, settings
+from arrow_analog.flight.reference import DAMPERS
 from arrow_analog.flight.scenario import Scenario, ScenarioError, build_machine, fly, load_scenario
 from arrow_analog.netlist import load_patch
 from arrow_analog.resources import data_path
@@ -56,3 +57,24 @@ def test_inputs_are_an_overlay_the_patch_is_not_edited(ref, trim_09):
     de = rec.volts("2de") / 2
     for t, want in ((0.5, 0.0), (1.5, 1.0), (2.25, -1.0)):
         assert de[np.searchsorted(rec.t, t)] == pytest.approx(trim_09.de + want, abs=1e-12)
+
+
+def test_a_scenario_takes_its_dampers_all_by_default(tmp_path):
+    f = tmp_path / "s.yaml"
+    f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\n")
+    assert load_scenario(f).dampers == DAMPERS
+    for text, want in (("none", ()), ("all", DAMPERS), ("[yaw, pitch]", ("pitch", "yaw")), ("pitch, roll", ("pitch", "roll"))):
+        f.write_text(f"scenario: x\ntrim: {{mach: 0.9, alt: 30000}}\ndampers: {text}\n")
+        assert load_scenario(f).dampers == want, text
+    f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\ndampers: [yaw, pich]\n")
+    with pytest.raises(ScenarioError, match=r"s.yaml: dampers: unknown damper 'pich' \(dampers: pitch, roll, yaw"):
+        load_scenario(f)
+    f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\ndampers: 3\n")
+    with pytest.raises(ScenarioError, match="dampers: all, none, or a list of"):
+        load_scenario(f)
+
+
+def test_the_dampers_flown_are_the_scenarios(ref):
+    sc = Scenario(name="x", patch=PATCH, mach=0.9, alt=30000.0, t_end=0.01, dampers=("roll",), record=["2q"])
+    st = fly(sc, ref).settings
+    assert [st[f"{b}.offset"] for b in ("ENG_PD", "ENG_RD", "ENG_YD", "ENG_VY", "ENG_RA")] == [0, 100, 0, 0, 0]
