@@ -364,12 +364,12 @@ def modes_side_by_side(columns: dict) -> str:
                 if (key == name or key.rsplit(" ", 1)[0] == name and key.rsplit(" ", 1)[1].isdigit()) \
                         and key not in rows:
                     rows.append(key)
-    width = 47
-    lines = [f"{'':<26}" + "".join(f"{title:<{width}}" for title in columns)]
+    width, first = 47, max([len(k) for k in rows] + [22]) + 2
+    lines = [f"{'':<{first}}" + "".join(f"{title:<{width}}" for title in columns)]
     for key in rows:
         cells = []
         for title in columns:
             m = keyed[title].get(key)
             cells.append(f"{(m.cell() + ('  unstable' if m.unstable else '')) if m else '—':<{width}}")
-        lines.append(f"{key:<26}" + "".join(cells))
+        lines.append(f"{key:<{first}}" + "".join(cells))
     return "\n".join(line.rstrip() for line in lines)

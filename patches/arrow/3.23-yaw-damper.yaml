@@ -60,6 +60,7 @@ nets:                       # scale: only where the name carries none
   2drdu:       {quantity: yaw damper sum, unit: deg}
   2drdl:       {quantity: yaw damper limited, unit: deg}
   2dryv:       {quantity: yaw damper variable engaged, unit: deg}
+  2drd:        {quantity: dr damper, unit: deg}          # the yaw dampers' command, to sheet 3.16
 
 blocks:
   # the gyro's yaw rate washed out: W = r_g - lag, lag' = (r_g - lag)/TW

@@ -5,9 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from arrow_analog.flight.arrow import settings
+from arrow_analog.flight.arrow import PATCH, settings
 from arrow_analog.flight.modes import TARGET_POINTS, handling, modes, patch_modes
 from arrow_analog.flight.reference import DAMPERS, HR_GAIN, Augmentation, Controls
+from arrow_analog.flight.scenario import Scenario, fly
 from arrow_analog.flight.trim import trim
 
 #: off trim in every lateral and longitudinal rate, so that every damper has something to do
@@ -177,3 +178,27 @@ def test_the_sheets_carry_the_references_settings(arrow):
         assert g[q] == pytest.approx((0.5 / q) ** 1.5, abs=0.005)
     # the gyro's inclination, to ten figures
     assert gain("A_RG", "-r") == pytest.approx(math.cos(math.radians(3.5)), abs=1e-10)
+
+
+@pytest.mark.parametrize("point", [(2.0, 50000.0), (2.5, 60000.0)])
+def test_a_rudder_doublet_past_mach_2_flies_30_s_with_the_dampers_in(ref, point):
+    # where the airframe alone diverges: no overload, and no damper at its authority for more than 1 s
+    sc = Scenario(name="doublet", patch=PATCH, mach=point[0], alt=point[1], t_end=30.0, every=10,
+                  inputs={"dr": {"doublet": {"t": 1.0, "width": 1.0, "v": 2.0}}},
+                  record=["2deql", "2dal", "2drdl", "2b", "ay_lamp"])
+    rec = fly(sc, ref).recording
+    assert rec.overloads == [] and rec.status == "completed"
+    dt = rec.t[1] - rec.t[0]
+    for net in ("2deql", "2dal", "2drdl"):                              # each limited at +-5 deg: 10 V
+        assert np.sum(np.abs(rec.volts(net)) >= 10.0 - 1e-9) * dt < 1.0, net
+    assert np.ptp(rec.volts("2b")) > 1.0 and abs(rec.volts("2b")[-1]) < 0.1     # it sideslipped, and settled
+    assert not rec.volts("ay_lamp").any()
+
+
+def test_the_static_check_with_the_dampers_in(ref, arrow, trim_09):
+    # every amplifier in IC mode off trim, the dampers' too, against the reference with them in
+    from arrow_analog.flight.static import static_check
+    x = trim_09.state + OFF + np.array([15.0, 0, 0, 0, 0, 0, 0, -2.0, 10.0, 1000.0])
+    readings = static_check(arrow, x, Controls(trim_09.de - 1.0, 1.2, da=1.5, dr=-2.0), ref.variant(dampers=DAMPERS))
+    assert len(readings) > 140
+    assert max(abs(r.error) for r in readings) < 1e-5, readings[:3]

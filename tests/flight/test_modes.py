@@ -85,7 +85,8 @@ def test_the_side_by_side_table_rows_each_mode_once_with_a_dash_where_a_column_h
     none, every = patch_modes(arrow, trim_09, ()), patch_modes(arrow, trim_09, DAMPERS)
     text = modes_side_by_side({"dampers none": none, "dampers all": every}).splitlines()
     assert text[0].split() == ["dampers", "none", "dampers", "all"]
-    rows = {line[:26].strip(): line[26:] for line in text[1:]}
+    first = text[0].index("dampers none")
+    rows = {line[:first].strip(): line[first:] for line in text[1:]}
     assert set(rows) >= {"short period", "Dutch roll", "roll subsidence", "spiral", "heading", "pitch subsidence"}
     assert rows["short period"].rstrip().endswith("—")           # the pitch damper makes it two real roots
     assert "ζ +0.012" in rows["Dutch roll"] and "ζ +0.75" in rows["Dutch roll"]
