@@ -100,9 +100,9 @@ AILERON_TRIM = 0.0
 AY_MONITOR_MIDDLE = 0.25
 #: the calibrated airspeed's card on the qc servo (sheet 3.20): taps (lb/ft^2) and fractions (CAS/1,000 kt),
 #: the sea-level pitot laws (isentropic below a0, Rayleigh above; P0 2116 lb/ft^2, a0 1116 ft/s) at the taps
-CAS_CARD = ((0.0, 10.0, 40.0, 100.0, 200.0, 350.0, 550.0, 800.0, 1100.0, 1500.0, 1889.4, 2800.0, 4200.0),
+CAS_CARD = ((0.0, 10.0, 40.0, 100.0, 200.0, 350.0, 550.0, 800.0, 1100.0, 1500.0, 1889.4, 3000.0, 5100.0),
             (0.0, 0.054284, 0.108295, 0.170386, 0.239044, 0.31261, 0.386236, 0.457989, 0.527002, 0.601373,
-             0.661207, 0.773985, 0.913446))
+             0.661207, 0.795785, 0.991281))
 #: the rudder hinge moment of cards 53 and 54, lb ft per (Ch per deg) x deg x M^2 P/P0: the cards'
 #: common scale 93.78 on a 2 V/deg input through the decided 0.2 MOhm load, into HR/500
 HR_GAIN = 500 * 2 * 93.78 / 0.2

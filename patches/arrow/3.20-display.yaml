@@ -17,7 +17,8 @@ notes: |
   (13 taps in lb/ft^2) gives CAS/1,000 kt, the sea-level pitot law the ASI's dial is
   calibrated to: qc = P0 ((1 + 0.2 (Vc/a0)^2)^3.5 - 1) below a0, the Rayleigh pitot
   formula above (P0 2116 lb/ft^2, a0 1116 ft/s = 661.2 kt, sheet 1); the tap at
-  1889.4 lb/ft^2 is Vc = a0, the one at 4,200 lb/ft^2 (914 kt) lies past the envelope.
+  1889.4 lb/ft^2 is Vc = a0, the last at 5,100 lb/ft^2 (991 kt, a tap fraction of 0.99)
+  lies past the envelope (a card driven past its last tap is an overload).
   Vertical speed: h' from the altitude integrator's own inputs (sheet 3.7), in ft/min.
   The instrument lines (reconstructed): each instrument has an amplifier of its own,
   so that an instrument's servo never loads a computing amplifier; each line's scale,
@@ -86,8 +87,8 @@ blocks:
     kind: card
     servo: QCS
     exc: -ref
-    taps: [0, 10, 40, 100, 200, 350, 550, 800, 1100, 1500, 1889.4, 2800, 4200]     # qc, lb/ft^2
-    values: [0, 0.054284, 0.108295, 0.170386, 0.239044, 0.31261, 0.386236, 0.457989, 0.527002, 0.601373, 0.661207, 0.773985, 0.913446]   # CAS/1,000 kt
+    taps: [0, 10, 40, 100, 200, 350, 550, 800, 1100, 1500, 1889.4, 3000, 5100]     # qc, lb/ft^2
+    values: [0, 0.054284, 0.108295, 0.170386, 0.239044, 0.31261, 0.386236, 0.457989, 0.527002, 0.601373, 0.661207, 0.795785, 0.991281]   # CAS/1,000 kt
     out: c_cas
     source: "reconstructed: CAS of qc by the sea-level pitot laws (isentropic below a0, Rayleigh above)"
   - name: A_CAS

@@ -76,3 +76,8 @@ def test_every_instrument_line_reads_the_reference(ref, arrow, trim_09):
         if net == "ay_lamp":
             continue
         assert abs(readings[net].error) < 1e-5, net
+
+
+def test_the_sheets_cas_card_is_the_references(arrow):
+    card = arrow.patch.blocks["C_CAS"].options
+    assert (tuple(card["taps"]), tuple(card["values"])) == CAS_CARD
