@@ -235,7 +235,8 @@ def _name(lam: complex, share: dict) -> str:
     oscillatory = abs(lam.imag) > 1e-9
     aug = {k: share.get(k, 0.0) for k in AUGMENTED}
     if sum(aug.values()) > 0.5:
-        if aug["gyro lag"] < max(aug["ny lag"], aug["rudder actuator"]) and min(aug["ny lag"], aug["rudder actuator"]) >= 0.25:
+        ny, dr = aug["ny lag"], aug["rudder actuator"]
+        if aug["gyro lag"] < max(ny, dr) and min(ny, dr) >= 0.25:
             return "rudder–accelerometer loop"
         return _AUG_NAMES[max(aug, key=aug.get)]
     lon = sum(share.get(k, 0.0) for k in LONGITUDINAL)

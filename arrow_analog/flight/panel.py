@@ -1,4 +1,4 @@
-"""The instrument panel: sheet 3.20's instrument lines read off a recording, for :func:`~arrow_analog.plots.panel_figure`.
+"""The instrument panel: sheet 3.20's lines read off a recording, for :func:`~arrow_analog.plots.panel_figure`.
 
 Each instrument reads one net of the display sheet (:data:`INSTRUMENT_NETS`),
 in the instrument's units (the net's scale says how many volts a unit is).

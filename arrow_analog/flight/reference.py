@@ -245,7 +245,8 @@ class Reference:
         dr = dra if "rudder-actuator" in on else dr_c
         return {"de surface": de, "da surface": da, "dr surface": dr, "de damper": de_d, "da damper": da_d,
                 "dr damper": dr_d, "dr command": dr_c, "gyro yaw rate": rg, "washed-out yaw rate": w,
-                "yaw feedback": feedback, "yaw gain": gain, "yaw damper sum": yaw, "gyro lag": lag, "ny lag": nyf, "rudder actuator": dra}
+                "yaw feedback": feedback, "yaw gain": gain, "yaw damper sum": yaw, "gyro lag": lag, "ny lag": nyf,
+                "rudder actuator": dra}
 
     def _augmentation_rates(self, aug, t):
         """The rates of the augmentation's states, and the rudder's hinge moment and rate limits (sheet 3.16)."""
@@ -498,7 +499,7 @@ class Reference:
     def _augmentation_signals(self, t, u: Controls) -> dict:
         """The quantities of sheets 3.16 and 3.20-3.25: the surfaces, dampers, hinge moments, air data, n_y."""
         a, aug, s = self.augmentation, t["aug"], t["s"]
-        M, mpp, alpha, beta, p, q, V = t["M"], t["mpp"], t["alpha"], t["beta"], t["p"], t["q"], t["V"]
+        M, mpp, alpha, p, q, V = t["M"], t["mpp"], t["alpha"], t["p"], t["q"], t["V"]
         card = self.cards
         on = self.dampers
         ny = aug["ny"]

@@ -18,7 +18,8 @@ HAND_WRITTEN_INTEGRATORS = {
     "psi": ("I_PS", "psi/2"), "h": ("I_H", "h/800")}
 HAND_WRITTEN_CONTROLS = {"de": ("DE", "2dep"), "da": ("DA", "2dap"), "dr": ("DR", "2drp"), "pla": ("PLA", "50pla")}
 #: the augmentation's states and switches, as sheets 3.16 and 3.21-3.24 name them
-HAND_WRITTEN_AUGMENTED = {"gyro lag": ("I_WO", "-rl"), "ny lag": ("I_NYL", "-10nyl"), "rudder actuator": ("I_DR", "2dra")}
+HAND_WRITTEN_AUGMENTED = {"gyro lag": ("I_WO", "-rl"), "ny lag": ("I_NYL", "-10nyl"),
+                          "rudder actuator": ("I_DR", "2dra")}
 HAND_WRITTEN_SWITCHES = {"pitch": ("ENG_PD", "eng_pitch"), "roll": ("ENG_RD", "eng_roll"), "yaw": ("ENG_YD", "eng_yaw"),
                          "yaw-variable": ("ENG_VY", "eng_yawvar"), "rudder-actuator": ("ENG_RA", "eng_ract")}
 

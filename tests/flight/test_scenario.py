@@ -63,7 +63,8 @@ def test_a_scenario_takes_its_dampers_all_by_default(tmp_path):
     f = tmp_path / "s.yaml"
     f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\n")
     assert load_scenario(f).dampers == DAMPERS
-    for text, want in (("none", ()), ("all", DAMPERS), ("[yaw, pitch]", ("pitch", "yaw")), ("pitch, roll", ("pitch", "roll"))):
+    for text, want in (("none", ()), ("all", DAMPERS), ("[yaw, pitch]", ("pitch", "yaw")),
+                       ("pitch, roll", ("pitch", "roll"))):
         f.write_text(f"scenario: x\ntrim: {{mach: 0.9, alt: 30000}}\ndampers: {text}\n")
         assert load_scenario(f).dampers == want, text
     f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\ndampers: [yaw, pich]\n")
