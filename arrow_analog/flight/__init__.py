@@ -20,7 +20,8 @@ The Arrow patch (``patches/arrow/``) against the reference:
 * :mod:`.scenario`: a scenario (trim, inputs, run length) read and flown;
 * :mod:`.agreement`: the reference flown through the same inputs, each
   integrator compared;
-* :mod:`.scaling`: each amplifier's peak voltage over the envelope runs.
+* :mod:`.scaling`: each amplifier's peak voltage over the envelope runs;
+* :mod:`.panel`: the display sheet's instrument lines read off a recording, for the panel's picture.
 
 The machine half of the package (``netlist`` to ``recording``) knows nothing
 of this wing; the wing imports it.

@@ -35,6 +35,16 @@ Equations (sheet 1, repaired; each repair named):
 * Lift and drag resolve into body axes with small α, as the 57.3 factors of
   the report do: ``F_z = -L - D α/57.3``, ``F_x = L α/57.3 - D``.
 
+The augmentation (sheets 3.16, 3.21-3.24; ``Reference(dampers=...)``, any of
+:data:`DAMPERS`): ``u`` is then the pilot's, each surface is the pilot's
+command plus its dampers' (:meth:`Reference._surfaces`), and the state gains
+:data:`AUGMENTED`: the yaw-rate gyro's washout lag, the lateral
+accelerometer's lag and the rudder actuator, rate-limited by the hinge moment
+of cards 53 and 54.  The settings (:class:`Augmentation`) are the sheets'
+reconstructed pot settings.  ``equations="full"`` replaces sheet 1's force
+equations by exact ones (:meth:`Reference._full_forces`), to see what the
+simplifications cost.
+
 Coefficients (sheet 1 and the card table; card numbers in brackets):
 
 * ``CL = CLαE (α - α0E)/57.3 + CLδeE δe/57.3`` with
