@@ -14,6 +14,8 @@ A scenario file::
     dt: 0.001
     every: 1                                           # record every n-th step
     record: [2a, 2q, 2th, -V/50, h/800, 10nz]          # nets (default: the states and n_z)
+    dampers: all                     # the augmentation switched in: all (default), none, or a list
+                                     # of pitch, roll, yaw, yaw-variable, rudder-actuator
 
 Input shapes are those of the ``input`` element (step, ramp, pulse, doublet,
 sine, table, constant).  Files are read with the patch loader's line-numbered
@@ -43,21 +45,23 @@ from __future__ import annotations
 
 import difflib
 import math
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..cards import load_cards
 from ..elements import BUILTIN_NETS, MACHINE_UNIT
-from ..errors import AnalogError, PatchError, Problem
+from ..errors import AnalogError, PatchError, Problem, SettingError
 from ..machine import Machine
 from ..netlist import Patch, load_patch, read_yaml
 from ..program import compile_patch
 from ..signals import signal_points, signal_problem, sine_parameters
 from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings, state_integrators
-from .reference import CONTROLS, STATE, Reference
+from .reference import CONTROLS, DAMPERS, STATE, Reference
 from .trim import MACH_RANGE, alt_problem, mach_problem, trim
 
-_KEYS = ("scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "every", "record")
+_KEYS = ("scenario", "patch", "trim", "ics", "inputs", "t_end", "dt", "every", "record", "dampers")
 #: the largest recording a run may allocate, bytes (times and every recorded net, 8 bytes a value); the
 #: machine copies the rows it hands back, so a run at the limit holds twice this for a moment
 RECORDING_LIMIT = 2**30
@@ -75,6 +79,27 @@ _STATE_UNITS = {"V": "ft/s", "alpha": "deg", "beta": "deg", "p": "deg/s", "q": "
 #: a number in exponent form (``1e-3``, ``5e1``, ``1.0e9``): text to YAML 1.1, which wants a dot and a
 #: signed exponent, but a number to everyone else (and to YAML 1.2)
 _EXPONENT = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE][-+]?\d+")
+
+
+def parse_dampers(value, where: str = "dampers") -> tuple:
+    """``all``, ``none``, a comma-separated string or a list of :data:`~.reference.DAMPERS` -> a tuple of them.
+
+    Anything else is a :class:`~arrow_analog.errors.SettingError` naming ``where``.
+
+    >>> parse_dampers("none"), parse_dampers("pitch, roll")
+    ((), ('pitch', 'roll'))
+    """
+    if value in (None, "all"):
+        return DAMPERS
+    if value == "none" or value == []:
+        return ()
+    names = [v.strip() for v in value.split(",")] if isinstance(value, str) else value
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise SettingError(f"{where}: all, none, or a list of {', '.join(DAMPERS)}, not {value!r}")
+    for n in names:
+        if n not in DAMPERS:
+            raise SettingError(f"{where}: unknown damper {n!r} (dampers: {', '.join(DAMPERS)}; or all, none)")
+    return tuple(d for d in DAMPERS if d in names)
 
 
 class ScenarioError(AnalogError, ValueError):
@@ -108,6 +133,7 @@ class Scenario:
     every: int = 1
     record: list = field(default_factory=lambda: list(DEFAULT_RECORD))
     file: str = "<scenario>"
+    dampers: tuple = DAMPERS          # the augmentation switched in (all by default: the aircraft as it flew)
     origins: dict = field(default_factory=dict, repr=False, compare=False)
 
     def at(self, key: str) -> tuple:
@@ -394,11 +420,18 @@ def load_scenario(path) -> Scenario:
         for key, message in run_problems(run["t_end"], run["dt"], run["every"], len(record)):
             r.add(_line(doc, key if key in doc else "t_end"), key, message)
 
+    dampers = DAMPERS
+    if "dampers" in doc:
+        try:
+            dampers = parse_dampers(doc["dampers"], "dampers")
+        except SettingError as e:
+            r.add(_line(doc, "dampers"), "dampers", str(e).removeprefix("dampers: "))
+
     if r.problems:
         raise ScenarioError(sorted(r.problems, key=lambda p: p.line or 0))
     return Scenario(name=str(name), patch=patch, mach=mach, alt=alt, inputs=inputs, ics=ics,
                     t_end=float(run["t_end"]), dt=float(run["dt"]), every=run["every"], record=record,
-                    file=where, origins=r.origins)
+                    file=where, origins=r.origins, dampers=dampers)
 
 
 def _positive_speed(v):
@@ -538,35 +571,68 @@ class Flight:
     start: object = None          # the state flown from: the trim, with any explicit ics
 
 
+#: sheets and card sets already read, by what they were read from: a scenario flies many times, and
+#: reading YAML takes a second a time (a sheet edited since is read again; a card file is not)
+_READ: dict = {}
+
+
+def _read(key, load):
+    if key not in _READ:
+        if len(_READ) > 8:
+            _READ.clear()
+        _READ[key] = load()
+    return _READ[key]
+
+
+def _patch_of(path) -> Patch:
+    path = Path(path)
+    files = sorted(path.glob("*.yaml")) if path.is_dir() else [path]
+    stamp = tuple((f.name, f.stat().st_mtime_ns, f.stat().st_size) for f in files if f.exists())
+    return _read(("patch", str(path.resolve()), stamp), lambda: load_patch(path))
+
+
+def _cards_of(patch: Patch):
+    if not any("card" in b.options for b in patch.blocks.values()):
+        return None
+    name = patch.card_set or "cg29"
+    return _read(("cards", name, os.environ.get("ARROW_ANALOG_CARDS")), lambda: load_cards(name))
+
+
+def _reference() -> Reference:
+    return _read(("reference",), Reference)
+
+
 def build_machine(patch, inputs: dict) -> Machine:
     """The patch (a path, or a loaded :class:`~arrow_analog.netlist.Patch`) compiled with the inputs' signals.
 
     ``inputs`` maps a control to its signal, in the control's units; each goes
     on the control's input block as an overlay: the patch is not edited.
     """
-    p = patch if isinstance(patch, Patch) else load_patch(patch)
+    p = patch if isinstance(patch, Patch) else _patch_of(patch)
     blocks = control_inputs(p)
     overlay = {blocks[name][0]: {"signal": sig, "units": "eng"} for name, sig in inputs.items()}
-    return Machine(compile_patch(p, inputs=overlay))
+    return Machine(compile_patch(p, cards=_cards_of(p), inputs=overlay))
 
 
 def set_up(sc: Scenario, ref=None):
     """The scenario's start on the machine: (machine, trim, settings, start state).
 
     The reference is trimmed at the scenario's condition, any explicit ``ics``
-    go on top of the trim, and ``settings`` are the machine settings there.
+    go on top of the trim, and ``settings`` are the machine settings there,
+    with the scenario's dampers switched in (the trim is theirs too: at a
+    wings-level trim they command nothing).
     Before the patch is compiled, :func:`flight_problems` checks the scenario
     against the patch and the trim; what it finds is one :class:`ScenarioError`.
     """
-    ref = ref or Reference()
+    ref = ref or _reference()
     tr = trim(sc.mach, sc.alt, ref)
-    p = sc.patch if isinstance(sc.patch, Patch) else load_patch(sc.patch)
+    p = sc.patch if isinstance(sc.patch, Patch) else _patch_of(sc.patch)
     problems = flight_problems(sc, p, tr, ref)
     if problems:
         raise ScenarioError(sorted(problems, key=lambda q: (q.file != sc.file, q.line or 0)))
     m = build_machine(p, sc.inputs)
     x0 = _start(sc, tr)
-    return m, tr, settings(m, x0, tr.controls), x0
+    return m, tr, settings(m, x0, tr.controls, dampers=sc.dampers), x0
 
 
 def fly(sc: Scenario, ref=None, progress=None, method: str = "rk4", set: dict | None = None,

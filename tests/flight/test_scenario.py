@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from arrow_analog.flight.arrow import DEFAULT_RECORD, PATCH, settings
+from arrow_analog.flight.reference import DAMPERS
 from arrow_analog.flight.scenario import Scenario, ScenarioError, build_machine, fly, load_scenario, set_up
 from arrow_analog.netlist import load_patch
 from arrow_analog.resources import data_path
@@ -86,7 +87,7 @@ def test_every_problem_at_once_in_line_order_each_with_its_line(tmp_path):
     assert got == [(1, None), (3, "trim: mach"), (3, "trim: alt"), (4, "ics: V"), (4, "ics: psi"),
                    (5, "inputs: de"), (5, "inputs: pla"), (6, "record")]
     assert str(info.value).splitlines()[0] == (
-        f"{f}:1: unknown key 'tend' (keys: scenario, patch, trim, ics, inputs, t_end, dt, every, record); "
+        f"{f}:1: unknown key 'tend' (keys: scenario, patch, trim, ics, inputs, t_end, dt, every, record, dampers); "
         "did you mean 't_end'?")
 
 
@@ -102,7 +103,7 @@ def test_the_controls_travel_is_the_patchs_trim_plus_input_within_100_volts(tmp_
     assert st["DE.offset"] == pytest.approx(2 * trim_09.de)
     over = load_scenario(_write(tmp_path, f"inputs: {{de: {{step: {{t: 1, v: {room + 1e-3!r}}}}}}}\n"))
     with pytest.raises(ScenarioError, match=r"s.yaml:3: inputs: de: the elevator would reach \+50 deg .*"
-                                            r"its travel is -50 to \+50 deg \(±100 V at 2 V per deg on DE's net 2de\)"):
+                                            r"its travel is -50 to \+50 deg \(±100 V at 2 V per deg on DE's net 2dep\)"):
         set_up(over, ref)
 
 
@@ -129,3 +130,25 @@ def test_the_recording_limit_is_exact_and_refused_before_anything_is_allocated(m
     (key, message), = scenario.run_problems(1.0, 1e-3, 1, 2)
     assert key == "t_end" and "the recording would take" in message and "n ≥ 2 (every)" in message
     assert scenario.run_problems(1.0, 1e-3, 2, 2) == []      # every other step: within it
+
+
+def test_a_scenario_takes_its_dampers_all_by_default(tmp_path):
+    f = tmp_path / "s.yaml"
+    f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\n")
+    assert load_scenario(f).dampers == DAMPERS
+    for text, want in (("none", ()), ("all", DAMPERS), ("[yaw, pitch]", ("pitch", "yaw")),
+                       ("pitch, roll", ("pitch", "roll"))):
+        f.write_text(f"scenario: x\ntrim: {{mach: 0.9, alt: 30000}}\ndampers: {text}\n")
+        assert load_scenario(f).dampers == want, text
+    f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\ndampers: [yaw, pich]\n")
+    with pytest.raises(ScenarioError, match=r"s.yaml:3: dampers: unknown damper 'pich' \(dampers: pitch, roll, yaw"):
+        load_scenario(f)
+    f.write_text("scenario: x\ntrim: {mach: 0.9, alt: 30000}\ndampers: 3\n")
+    with pytest.raises(ScenarioError, match="dampers: all, none, or a list of"):
+        load_scenario(f)
+
+
+def test_the_dampers_flown_are_the_scenarios(ref):
+    sc = Scenario(name="x", patch=PATCH, mach=0.9, alt=30000.0, t_end=0.01, dampers=("roll",), record=["2q"])
+    st = fly(sc, ref).settings
+    assert [st[f"{b}.offset"] for b in ("ENG_PD", "ENG_RD", "ENG_YD", "ENG_VY", "ENG_RA")] == [0, 100, 0, 0, 0]
