@@ -210,7 +210,9 @@ def test_a_million_digit_integer_and_a_hundred_thousand_brackets_are_refused_fas
     t0 = time.perf_counter()
     assert _problems_of(p) == [f"{p}:2: P1: k: an integer of 1,000,000 digits: more than the limit of 15 digits"]
     p.write_text("notes: " + "[" * 100_000 + "]" * 100_000 + "\n")
-    assert _problems_of(p) == [f"{p}:1: nested more than 50 levels deep (the limit)"]
+    (message,) = _problems_of(p)              # ours, or libyaml's own limit where its parser has one (PyYAML 6.0.3)
+    assert message in (f"{p}:1: nested more than 50 levels deep (the limit)",
+                       f"{p}:1: YAML: while increasing flow level: exceeded maximum nesting depth")
     assert time.perf_counter() - t0 < 5.0
 
 
