@@ -12,6 +12,7 @@ from arrow_analog.flight.panel import (DISPLAY_NETS, INSTRUMENT_NETS, PanelError
                                        peak_time, reading)
 from arrow_analog.flight.scenario import Scenario, fly
 from arrow_analog.plots import PANEL_LAYOUT, panel_figure
+from arrow_analog.resources import data_path
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +74,7 @@ def test_the_panel_command(flown, tmp_path, capsys):
 
 
 def test_run_takes_dampers_and_none_flies_the_open_loop_machine(tmp_path, capsys):
-    sc = str(Path(cli.__file__).parent.parent / "examples" / "arrow_rudder_doublet.yaml")
+    sc = str(data_path("examples", "arrow_rudder_doublet.yaml"))
     assert main(["run", sc, "--t-end", "1", "--dampers", "none", "--nets", "2dr,2drp", "--out",
                  str(tmp_path / "n.csv")]) == 0
     text = capsys.readouterr().out
