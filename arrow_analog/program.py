@@ -44,6 +44,7 @@ it.
 """
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import math
 from collections import namedtuple
@@ -57,7 +58,6 @@ from .cards import load_cards
 from .errors import PatchError, Problem, SettingError
 from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
 from .netlist import Patch
-from .signals import signal_problem
 
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
@@ -348,13 +348,12 @@ def _check_overlay(patch: Patch, overlay: dict) -> None:
                                     f"an input signal is given for {name}, but it is {what}"))
             continue
         unknown = set(opts) - {"signal", "units"}
-        prob = signal_problem(opts.get("signal", b.options.get("signal")))
         if unknown:
-            prob = f"an input overlay takes signal and units, not {sorted(unknown)[0]!r}"
-        elif opts.get("units", "volts") not in ("volts", "eng"):
-            prob = f"units must be volts or eng, not {opts['units']!r}"
-        if prob:
-            problems.append(Problem(b.file, b.line, name, prob))
+            problems.append(Problem(b.file, b.line, name,
+                                    f"an input overlay takes signal and units, not {sorted(unknown)[0]!r}"))
+            continue
+        overlaid = dataclasses.replace(b, options={**b.options, **opts})
+        problems.extend(Problem(b.file, b.line, name, m) for m in b.kind.problems(overlaid))
     if problems:
         raise PatchError(problems)
 

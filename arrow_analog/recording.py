@@ -207,12 +207,11 @@ class Tape:
         n = int(recorder.row[0])
         if n == 0:
             return
-        block = np.column_stack([recorder.t[:n], recorder.data[:n]])
         if self._file is not None:
-            self._file.write(np.ascontiguousarray(block).tobytes())
+            self._file.write(np.column_stack([recorder.t[:n], recorder.data[:n]]).tobytes())
         else:
-            self._t.append(block[:, 0].copy())
-            self._data.append(block[:, 1:].copy())
+            self._t.append(recorder.t[:n].copy())
+            self._data.append(recorder.data[:n].copy())
         self.rows += n
         recorder.row[0] = 0
 

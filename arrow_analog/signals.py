@@ -185,10 +185,10 @@ def evaluate(sig, t, scale: float = 1.0) -> np.ndarray:
         return a * np.sin(2.0 * math.pi * f * t + ph * (math.pi / 180.0)) + off
     ts = np.array([p[0] for p in pts])
     vs = np.array([p[1] for p in pts])
-    j = np.searchsorted(ts, t, side="right") - 1
-    jc = np.clip(j, 0, len(ts) - 2) if len(ts) > 1 else np.zeros_like(j)
     if len(ts) == 1:
         return np.full(t.shape, vs[0])
+    j = np.searchsorted(ts, t, side="right") - 1
+    jc = np.clip(j, 0, len(ts) - 2)
     t0, t1 = ts[jc], ts[jc + 1]
     with np.errstate(invalid="ignore", divide="ignore"):
         lin = vs[jc] + (vs[jc + 1] - vs[jc]) * (t - t0) / (t1 - t0)

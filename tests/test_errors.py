@@ -1,7 +1,6 @@
 """One base for every error about what the package is given, each also the builtin a caller expects."""
 import pytest
 
-import arrow_analog
 from arrow_analog.cards import CardError
 from arrow_analog.errors import AnalogError, LoopError, PatchError, Problem, SettingError
 from arrow_analog.flight.scenario import ScenarioError
@@ -38,4 +37,3 @@ def test_the_command_catches_the_one_type(capsys):
     assert main(["run", "oscillator", "--t-end", "1", "--set", "I1.c=2"]) == 1
     err = capsys.readouterr().err
     assert err.startswith("arrow-analog: I1.c is fixed when the patch is loaded") and "Traceback" not in err
-    assert isinstance(arrow_analog.AnalogError("x"), Exception)

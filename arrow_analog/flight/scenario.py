@@ -55,6 +55,7 @@ from ..elements import BUILTIN_NETS, MACHINE_UNIT
 from ..errors import AnalogError, PatchError, Problem, SettingError
 from ..machine import Machine
 from ..netlist import Patch, load_patch, read_yaml
+from ..safeyaml import Unreadable, read_text
 from ..program import compile_patch
 from ..signals import signal_points, signal_problem, sine_parameters
 from .arrow import DEFAULT_RECORD, PATCH, control_inputs, settings, state_integrators
@@ -76,9 +77,6 @@ COMMAND_LINE = "command line"
 _CONTROL_NAMES = {"de": "the elevator", "da": "the aileron", "dr": "the rudder", "pla": "the power lever"}
 _STATE_UNITS = {"V": "ft/s", "alpha": "deg", "beta": "deg", "p": "deg/s", "q": "deg/s", "r": "deg/s",
                 "phi": "deg", "theta": "deg", "psi": "deg", "h": "ft"}
-#: a number in exponent form (``1e-3``, ``5e1``, ``1.0e9``): text to YAML 1.1, which wants a dot and a
-#: signed exponent, but a number to everyone else (and to YAML 1.2)
-_EXPONENT = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE][-+]?\d+")
 
 
 def parse_dampers(value, where: str = "dampers") -> tuple:
@@ -151,8 +149,8 @@ def is_scenario(path) -> bool:
     if not p.is_file():
         return False
     try:
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
+        text = read_text(p)
+    except Unreadable:
         return False
     if re.search(r"^[\"']?scenario[\"']?[ \t]*:", text, re.M):
         return True
@@ -187,30 +185,6 @@ def _shown(value) -> str:
     if isinstance(value, list):
         return "a list"
     return repr(value) if isinstance(value, str) else f"{value!r}"
-
-
-def as_number(value):
-    """A YAML value as the number it stands for, or the value unchanged.
-
-    ``1e-3``, ``5e1`` and ``1.0e9`` are text to YAML 1.1 (its floats need a
-    dot and a signed exponent) but numbers to their writer: they are read as
-    numbers here.  Booleans stay booleans: ``true`` is no number.
-
-    >>> as_number("1e-3"), as_number("1.0e9"), as_number("0.9"), as_number(True)
-    (0.001, 1000000000.0, '0.9', True)
-    """
-    if isinstance(value, str) and _EXPONENT.fullmatch(value.strip()):
-        return float(value)
-    return value
-
-
-def _numbers(spec):
-    """A signal spec with its exponent-form texts read as numbers (:func:`as_number`)."""
-    if isinstance(spec, dict):
-        return {k: _numbers(v) for k, v in spec.items()}
-    if isinstance(spec, list):
-        return [_numbers(v) for v in spec]
-    return as_number(spec)
 
 
 def _is_number(x) -> bool:
@@ -284,7 +258,7 @@ class _Reader:
     def number(self, mapping, key, label, what, check=None):
         """``mapping[key]`` as a finite float (None, with a problem noted, if it is not one)."""
         line = _line(mapping, key)
-        value = as_number(mapping[key])
+        value = mapping[key]
         if not _is_number(value):
             self.add(line, label, f"{what}, not {_shown(value)}")
             return None
@@ -390,7 +364,7 @@ def load_scenario(path) -> Scenario:
     for k in r.keys(raw or {}, CONTROLS, "inputs", "control"):
         label = f"inputs: {k}"
         r.note(label, _line(raw, k))
-        sig = _numbers(raw[k])
+        sig = raw[k]
         problem = signal_problem(sig)
         if problem:
             r.add(_line(raw, k), label, problem)
@@ -405,7 +379,7 @@ def load_scenario(path) -> Scenario:
             run[key] = r.number(doc, key, key, what, lambda v: None if v > 0 else f"must be > 0, not {v:g}")
     run["every"] = 1
     if "every" in doc:
-        v = as_number(doc["every"])
+        v = doc["every"]
         if not _is_number(v) or not math.isfinite(v) or v != int(v) or v < 1:
             r.add(_line(doc, "every"), "every", f"a whole number ≥ 1 (record every n-th step), not {_shown(v)}")
             run["every"] = None

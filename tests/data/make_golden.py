@@ -61,10 +61,7 @@ def compute() -> dict:
         m = arrow_analog.load(ROOT / "examples" / f"{name}.yaml")
         rec = m.run(t_end, dt=dt, method=method, progress=False)
         out[f"{name}-{method}"] = recording_digest(rec)
-    try:
-        from arrow_analog.flight.scenario import fly, load_scenario
-    except ImportError:
-        from arrow_analog.scenario import fly, load_scenario
+    from arrow_analog.flight.scenario import fly, load_scenario
     for name, t_end in SCENARIOS:
         sc = load_scenario(ROOT / "examples" / f"{name}.yaml")
         sc.t_end = t_end
