@@ -45,8 +45,12 @@ import math
 from collections import namedtuple
 
 import numpy as np
-from numba import njit, types
-from numba.extending import intrinsic
+
+if __name__ == "arrow_analog.pure_kernel":     # this file read as plain Python by arrow_analog.oracle: no numba
+    from .oracle import intrinsic, njit, types
+else:
+    from numba import njit, types
+    from numba.extending import intrinsic
 
 from .elements import (CARD, CARD_BETA, DEADZONE, DEADZONE_D, DIODE, DIODE_BIAS, DIODE_FORWARD, HIGHGAIN,
                        HIGHGAIN_GAIN, INPUT, INPUT_AMPLITUDE, INPUT_FREQ_HZ, INPUT_OFFSET, INPUT_PHASE_DEG,

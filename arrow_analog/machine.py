@@ -28,12 +28,14 @@ from pathlib import Path
 import numpy as np
 
 from . import elements as E
-from . import kernel
+from . import oracle
 from .methods import method as _method
 from .cards import CardError
 from .errors import LoopError, NonFiniteError, PatchError, Problem, SettingError
 from .netlist import Patch, load_patch, loads
-from . import oracle
+# the kernel's status codes, from its plain-Python reading: the compiled kernel (numba, 1-2 s to load) is
+# imported where a run needs it (_compiled), so that a run the oracle makes never loads numba
+from .oracle import HALTED, LOOP_DIVERGED, LOOP_SINGULAR, NONFINITE, OK
 from .program import Program, compile_patch
 from .recording import NetInfo, Overload, Recording, Tape
 
@@ -41,7 +43,8 @@ from .recording import NetInfo, Overload, Recording, Tape
 CHUNK_STEPS = {"generated": 20000, "interpreter": 20000, "oracle": 500}
 #: a recording larger than this streams to a temporary file as it is made, instead of into memory
 STREAM_BYTES = 512 * 2**20
-#: what ``engine=`` takes: "auto" (the default) is the generated kernel where it is compiled (or in the cache),
+#: what ``engine=`` takes: "auto" (the default) is the oracle for a small run in a process that has not loaded
+#: numba (:func:`arrow_analog.oracle.sooner`), else the generated kernel where it is compiled (or in the cache),
 #: else the interpreter; "generated" the patch's generated kernel (:mod:`arrow_analog.codegen`, compiled now if
 #: need be); "interpreter" the compiled records interpreter (:mod:`arrow_analog.kernel`; "numba" is its old name);
 #: "oracle" the interpreter's source run as plain Python (:mod:`arrow_analog.oracle`)
@@ -81,17 +84,23 @@ class Machine:
                 self._kernel = f"the generator failed: {type(e).__name__}: {e}"
         return self._kernel
 
-    def _step_function(self, engine):
-        """(the step function, the engine that runs) for ``engine`` (see :data:`ENGINES`)."""
+    def _step_function(self, engine, work=None):
+        """(the step function, the engine that runs) for ``engine`` (see :data:`ENGINES`).
+
+        ``work`` is the run's size (:func:`arrow_analog.oracle.work`), if known: "auto" gives a small run
+        to the oracle while this process has not loaded the compiled kernel (:func:`arrow_analog.oracle.sooner`).
+        """
         engine = engine_named(engine)
         if engine not in ENGINES:
             raise SettingError(f"engine is one of {', '.join(ENGINES)}, not {engine!r}")
+        if engine == "auto" and work is not None and not _compiled_loaded() and oracle.sooner(work):
+            return oracle.run, "oracle"
         if engine in ("auto", "generated"):
             from . import codegen
             return codegen.choose(self.generated_kernel(), engine)
         if engine == "oracle":
             return oracle.run, "oracle"
-        return kernel.run, "interpreter"
+        return _compiled().run, "interpreter"
 
     # ------------------------------------------------------------------ names
     @property
@@ -146,8 +155,10 @@ class Machine:
         this run (the patch and both kernels unchanged: the tables are the
         run's); ``progress``: print progress to stderr (default: for runs over
         ~3 s); ``engine``: "auto" (the default, or ``$ARROW_ANALOG_ENGINE``):
-        the patch's generated kernel if it is compiled, else the records
-        interpreter; "generated" (compiled now if it is not in the cache),
+        the oracle if the run is small and this process has not loaded the
+        compiled kernel (it is done before numba would have loaded:
+        :func:`arrow_analog.oracle.sooner`), else the patch's generated
+        kernel if it is compiled, else the records interpreter; "generated" (compiled now if it is not in the cache),
         "interpreter" ("numba" is its old name) or "oracle" (the interpreter as
         plain Python).  All give the same recording and overloads, bit for
         bit; ``Recording.engine`` says which ran.  ``events``: an object that
@@ -156,7 +167,7 @@ class Machine:
         :func:`_run_with_events`.
         """
         auto = engine_named(engine) == "auto"
-        step_fn, engine = self._step_function(engine)
+        step_fn, engine = self._step_function(engine, self._work(t_end, dt, method))
         plan = self._plan(t_end, dt, method, every, record, set, modes, x0, inputs, engine, events)
         started = time.perf_counter()
         with _CtrlC() as ctrl_c:
@@ -261,6 +272,13 @@ class Machine:
         other.par = self.par.copy()          # the same blocks, slots and settings; a card's values are not in par
         return other
 
+    def _work(self, t_end, dt, method):
+        """The size of a run (:func:`arrow_analog.oracle.work`), or None if its arguments are wrong (:meth:`_plan` says how)."""
+        try:
+            return oracle.work(int(round(t_end / dt)), _method(method).stages, len(self.program.block_names))
+        except (SettingError, TypeError, ValueError, OverflowError, ZeroDivisionError):
+            return None
+
     def _plan(self, t_end, dt, method, every, record, set, modes, x0, inputs, engine, events=None) -> "_Plan":
         """A run checked and prepared for the kernel (:func:`arrow_analog.kernel.prepare`), nothing run yet."""
         if not (dt > 0 and math.isfinite(dt)):
@@ -294,6 +312,7 @@ class Machine:
             raise SettingError(f"x0 has {x.shape} states, the patch has {prog.n_states}")
         max_rows = n_steps // every + 1
         chunk = max(1, min(n_steps, CHUNK_STEPS[engine]))
+        kernel = oracle if engine == "oracle" else _compiled()    # each engine runs on its own module's tuples
         r = kernel.prepare(a, tab, len(prog.net_names), x.copy(), prog.initial_state(par),
                            np.zeros(max(prog.n_states, 0), dtype=np.int64), events=self._events(modes, dt),
                            record=[prog.net_index[n] for n in names], n_rows=min(max_rows, chunk // every + 2),
@@ -309,7 +328,7 @@ class Machine:
         r, tape, n_steps, dt, chunk = plan.r, plan.tape, plan.n_steps, plan.dt, plan.chunk
         started = time.perf_counter()
         show = progress
-        n0, n1, status, n_at = 0, 0, kernel.OK, 0
+        n0, n1, status, n_at = 0, 0, OK, 0
         if events is not None:
             events.fire_due(r, 0, dt)   # what is set at t = 0 acts from the first commit
         while True:
@@ -322,15 +341,15 @@ class Machine:
             else:
                 status, n_at, n1, final = _run_with_events(events, step_fn, r, n0, n1, final, dt, halt, n_steps)
             tape.take(r.recorder)
-            if events is not None and status == kernel.OK and not final:
+            if events is not None and status == OK and not final:
                 events.fire_due(r, n1, dt)
-            if status == kernel.OK and ctrl_c is not None and ctrl_c.pressed and not final:
+            if status == OK and ctrl_c is not None and ctrl_c.pressed and not final:
                 # commit step n1 as the last: the recording ends there, as a run to that time would
                 status, n_at = step_fn(r, n1, n1, True, 0.0, dt, halt)
                 tape.take(r.recorder)
                 plan.cut_at = n1
                 break
-            if status != kernel.OK or final:
+            if status != OK or final:
                 break
             n0 = n1
             elapsed = time.perf_counter() - started
@@ -339,13 +358,13 @@ class Machine:
             if show:
                 _progress(n1, n_steps, elapsed)
         if show:
-            _progress(n_steps if status == kernel.OK else n_at, n_steps, time.perf_counter() - started, end=True)
+            _progress(n_steps if status == OK else n_at, n_steps, time.perf_counter() - started, end=True)
         return status, n_at
 
     def _finish(self, plan, status, n_at, pressed):
         """The :class:`Recording` of a run stepped by :meth:`_drive`, or the error it ended in (returned, not raised)."""
         prog, r, dt = self.program, plan.r, plan.dt
-        if status in (kernel.LOOP_DIVERGED, kernel.LOOP_SINGULAR):
+        if status in (LOOP_DIVERGED, LOOP_SINGULAR):
             return LoopError(self._loop_message(status, int(r.work.ws[3][0]), float(r.work.err[0])))
         a, latch = r.arrays, r.latch
         overloads = []
@@ -357,19 +376,19 @@ class Machine:
         meta = {n: NetInfo(self.patch.nets[n].quantity, self.patch.nets[n].unit, self.patch.nets[n].scale)
                 for n in plan.names}
         self.last_state = r.state.x.copy()
-        cut = status == kernel.OK and plan.cut_at is not None
+        cut = status == OK and plan.cut_at is not None
         if cut:
             why = f"interrupted at t = {plan.cut_at * dt:g} s"
-        elif status == kernel.HALTED:
+        elif status == HALTED:
             why = f"halted at first overload, t = {n_at * dt:g} s"
-        elif status == kernel.NONFINITE:
+        elif status == NONFINITE:
             why = f"stopped at t = {float(r.work.err[0]):g} s: a net went NaN or infinite"
         else:
             why = "completed"
         t_rec, data = plan.tape.finish()
         rec = Recording(t=t_rec, data=data, nets=meta, overloads=overloads, status=why, dt=dt, method=plan.method,
                         engine=plan.engine)
-        if status == kernel.NONFINITE:
+        if status == NONFINITE:
             return self._nonfinite(r, rec)
         if rec.interrupted:
             return RunInterrupted(why, rec)
@@ -389,10 +408,11 @@ class Machine:
             raise SettingError(f"mode {mode!r}: choose IC, OP or HOLD")
         x = prog.initial_state(par) if x is None else np.asarray(x, dtype=float).copy()
         # one commit (a run of no steps), with the state as the ICs so that IC mode holds it
+        kernel = _compiled()
         r = kernel.prepare(prog.arrays._replace(par=par), _method("euler"), len(prog.net_names), x, x.copy(),
                            np.full(max(prog.n_states, 0), E.MODES[mode], dtype=np.int64), builtin=self._builtin())
         status, _n = kernel.run(r, 0, 0, True, t, 1.0, False)
-        if status != kernel.OK:
+        if status != OK:
             raise LoopError(self._loop_message(status, int(r.work.ws[3][0]), t))
         self.last_derivatives = r.work.K[0][:prog.n_states].copy()
         self._settled_dem = r.work.dem           # read by at_limits(), if asked: not worked out at every settle
@@ -467,10 +487,21 @@ class Machine:
 
     def _loop_message(self, status, j, t):
         body, tears = self.program.loops[j]
-        why = f"did not settle to {E.LOOP_TOL:g} V in {E.LOOP_MAXIT} iterations" if status == kernel.LOOP_DIVERGED else \
+        why = f"did not settle to {E.LOOP_TOL:g} V in {E.LOOP_MAXIT} iterations" if status == LOOP_DIVERGED else \
             "has a singular Jacobian (the loop gain is zero: dividing by zero?)"
         b = self.patch.blocks[tears[0]]
         return f"{b.file}:{b.line}: loop {' -> '.join(body)} (high-gain {', '.join(tears)}) {why} at t = {t:g} s"
+
+
+def _compiled_loaded() -> bool:
+    """Whether this process has imported the compiled kernel (and so numba)."""
+    return f"{__package__}.kernel" in sys.modules
+
+
+def _compiled():
+    """The compiled kernel, :mod:`arrow_analog.kernel`, imported when a run first needs it (numba with it)."""
+    from . import kernel
+    return kernel
 
 
 #: what a variant of :meth:`Machine.run_batch` may give
@@ -481,7 +512,7 @@ VARIANT_KEYS = ("set", "x0", "inputs", "modes", "cards")
 class _Plan:
     """A run prepared by :meth:`Machine._plan`: the kernel's arrays, the tape, and what the recording needs."""
 
-    r: kernel.PreparedRun
+    r: tuple                           # kernel.PreparedRun
     tape: Tape
     names: list
     n_steps: int
@@ -509,7 +540,7 @@ def _run_with_events(events, step_fn, r, n0, n1, final, dt, halt, n_steps):
     """
     snap = _snapshot(r) if events.watching() else None
     status, n_at = step_fn(r, n0, n1, final, 0.0, dt, halt)
-    if snap is None or status != kernel.OK:
+    if snap is None or status != OK:
         return status, n_at, n1, final
     hit = events.first_hit(r.recorder, dt)
     if hit is None or hit >= n_steps:
@@ -517,7 +548,7 @@ def _run_with_events(events, step_fn, r, n0, n1, final, dt, halt, n_steps):
     _restore(r, snap)
     n1 = hit + 1
     status, n_at = step_fn(r, n0, n1, False, 0.0, dt, halt)
-    if status == kernel.OK:
+    if status == OK:
         events.fire_hit(r, hit, dt)
     return status, n_at, n1, False
 

@@ -189,14 +189,15 @@ def test_a_recording_larger_than_the_stream_limit_goes_through_a_file(monkeypatc
 def test_ctrl_c_ends_the_run_cleanly_with_what_was_simulated(monkeypatch, example):
     import signal
     m = example("oscillator")
-    real, calls = machine.kernel.run, []
+    from arrow_analog import kernel
+    real, calls = kernel.run, []
 
     def press_ctrl_c_during_the_second_chunk(*args):
         calls.append(args[1])
         if len(calls) == 2:
             signal.raise_signal(signal.SIGINT)             # as a user would, while the kernel works
         return real(*args)
-    monkeypatch.setattr(machine.kernel, "run", press_ctrl_c_during_the_second_chunk)
+    monkeypatch.setattr(kernel, "run", press_ctrl_c_during_the_second_chunk)
     monkeypatch.setattr(machine, "CHUNK_STEPS", {**machine.CHUNK_STEPS, "interpreter": 1000, "generated": 1000})
     with pytest.raises(machine.RunInterrupted) as e:
         m.run(10.0, dt=1e-3)

@@ -26,6 +26,8 @@ def test_the_oracle_is_every_kernel_function_and_none_compiled():
     assert compiled <= set(vars(oracle.pure))
     for name in compiled:
         f = getattr(oracle.pure, name)
-        assert not isinstance(f, CPUDispatcher) and f.__code__ is getattr(kernel, name).py_func.__code__
-        assert f.__globals__ is oracle.pure.run.__globals__          # calls one another, not the kernel
-    assert oracle.run is oracle.pure.run
+        # the same source (kernel.py, read again without numba): the same code, compiled nothing
+        assert not isinstance(f, CPUDispatcher) and f.__code__ == getattr(kernel, name).py_func.__code__
+        assert f.__code__.co_filename == kernel.__file__
+        assert f.__globals__ is vars(oracle.pure)                   # calls one another, not the kernel
+    assert oracle.run is oracle.pure.run and oracle.prepare is oracle.pure.prepare
