@@ -2,7 +2,7 @@
 
 The pipeline a patch goes through, one module a step::
 
-    netlist   (YAML sheets -> Patch)        graph    (Patch -> networkx graph, passes)
+    netlist   (YAML sheets -> Patch)        graph    (Patch -> block graph, passes)
     program   (graph -> flat arrays)        kernel   (numba fixed-step Runge-Kutta, 4 tableaux)
     recording (traces, overloads)           machine  (load(), Machine.run())
 

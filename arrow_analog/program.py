@@ -54,13 +54,12 @@ import math
 from collections import namedtuple
 from dataclasses import dataclass
 
-import networkx as nx
 import numpy as np
 
 from . import elements as E
 from .cards import load_cards
 from .errors import PatchError, Problem, SettingError
-from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
+from .graph import algebraic_graph, ancestors, evaluation_order, net_of, patch_graph, validate
 from .netlist import Patch
 
 Arrays = namedtuple("Arrays", [
@@ -442,5 +441,5 @@ def derivative_cone(g) -> set:
     cone = set()
     for n, d in g.nodes(data=True):
         if d["stateful"]:
-            cone |= nx.ancestors(h, n)
+            cone |= ancestors(h, n)
     return {n for n in cone if not g.nodes[n]["stateful"]}

@@ -362,8 +362,8 @@ def test_the_command_runs_the_engine_it_is_given(monkeypatch, capsys, tmp_path):
     seen = []
     real = machine.Machine._step_function
 
-    def spy(self, engine):
-        fn, ran = real(self, engine)
+    def spy(self, engine, *work):
+        fn, ran = real(self, engine, *work)
         seen.append(ran)
         return fn, ran
     monkeypatch.setattr(machine.Machine, "_step_function", spy)

@@ -1,0 +1,168 @@
+"""Start-up: a small run goes to the oracle and loads neither numba nor scipy nor networkx; the graph
+passes give networkx's answers without it.  Nothing here is timed: the choice is a function of the run's size."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import networkx as nx
+import numpy as np
+import pytest
+
+import arrow_analog
+from arrow_analog import graph, machine, oracle
+from arrow_analog.netlist import build_patch, loads
+
+from conftest import EXAMPLES, ROOT, STATEFUL
+
+HEAVY = ("numba", "scipy", "networkx", "matplotlib")
+
+
+def _python(script: str, *args) -> str:
+    return subprocess.run([sys.executable, "-c", script, *args], capture_output=True, text=True, check=True,
+                          cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout
+
+
+# --------------------------------------------------------------------------- which engine "auto" takes
+def test_the_oracle_takes_a_small_run_and_the_compiled_kernel_a_large_one():
+    decay = arrow_analog.load(EXAMPLES / "decay.yaml")
+    assert len(decay.program.block_names) == 2
+    small = decay._work(1.0, 1e-3, "rk4")                  # the issue's command: 1,000 RK4 steps, 2 blocks
+    large = decay._work(10.0, 1e-3, "rk4")
+    assert small == oracle.work(1000, 4, 2) == 16_000 and large == 160_000
+    assert oracle.sooner(small) and not oracle.sooner(large)
+    assert oracle.sooner(oracle.ORACLE_WORK) and not oracle.sooner(oracle.ORACLE_WORK + 1)
+    assert decay._work(1.0, 1e-3, "euler") == small // 4
+    assert decay._work(float("nan"), 1e-3, "rk4") is None and decay._work(1.0, 0.0, "rk4") is None
+
+
+@pytest.mark.parametrize("loaded", [False, True])
+def test_auto_gives_the_oracle_a_small_run_only_where_the_compiled_kernel_is_not_loaded(monkeypatch, loaded):
+    monkeypatch.setattr(machine, "_compiled_loaded", lambda: loaded)
+    m = arrow_analog.load(EXAMPLES / "decay.yaml")
+    small, large = m._work(1.0, 1e-3, "rk4"), m._work(10.0, 1e-3, "rk4")
+    ran_small = m._step_function("auto", small)[1]
+    assert (ran_small == "oracle") is not loaded
+    assert m._step_function("auto", large)[1] in ("generated", "interpreter")
+    assert m._step_function("auto")[1] in ("generated", "interpreter")            # size unknown: compiled
+    assert m._step_function("interpreter", small)[1] == "interpreter"            # asked for: always that one
+    assert m._step_function("oracle", large)[1] == "oracle"
+
+
+def test_a_small_run_of_the_command_loads_no_numba_scipy_networkx_or_matplotlib(tmp_path):
+    script = ("import sys\n"
+              "from arrow_analog.cli import main\n"
+              "code = main(sys.argv[1:])\n"
+              f"print('\\nloaded', [m for m in {HEAVY!r} if m in sys.modules], code)\n")
+    out = _python(script, "run", "examples/decay.yaml", "--t-end", "1", "--out", str(tmp_path / "d.csv"))
+    assert out.splitlines()[-1] == "loaded [] 0"
+    assert "60.6531" in out                                      # x(1 s) = 100 e^-0.5
+    assert (tmp_path / "d.csv").read_text().count("\n") == 1003  # names, units and 1,001 rows
+
+
+def test_the_oracle_path_is_the_interpreter_bit_for_bit_on_the_examples(tmp_path):
+    """``auto`` in a fresh process runs each example's small run on the oracle; the same run on the interpreter here."""
+    names = ["oscillator", "decay", "division", "card_sweep", "bang_bang", "overload"]
+    script = ("import json, sys, numpy as np, arrow_analog\n"
+              "out, engines = sys.argv[1], {}\n"
+              f"for name in {names!r}:\n"
+              "    r = arrow_analog.load(f'examples/{name}.yaml').run(1.0, dt=5e-3)\n"
+              "    engines[name] = [r.engine, [(o.element, o.first_time, o.peak) for o in r.overloads]]\n"
+              "    np.save(f'{out}/{name}.npy', np.column_stack([r.t, r.data]))\n"
+              f"print(json.dumps([engines, [m for m in {HEAVY!r} if m in sys.modules]]))\n")
+    engines, loaded = json.loads(_python(script, str(tmp_path)))
+    assert loaded == []
+    for name in names:
+        ran, overloads = engines[name]
+        assert ran == "oracle"
+        rec = arrow_analog.load(EXAMPLES / f"{name}.yaml").run(1.0, dt=5e-3, engine="interpreter")
+        assert np.array_equal(np.load(tmp_path / f"{name}.npy"), np.column_stack([rec.t, rec.data]))
+        assert overloads == [[o.element, o.first_time, o.peak] for o in rec.overloads]
+
+
+# --------------------------------------------------------------------------- the graph passes without networkx
+def _reference_order(g):
+    """evaluation_order as it was written over networkx (the reference the graph module's own sort must give)."""
+    h = nx.DiGraph()
+    h.add_nodes_from(g.nodes(data=True))
+    h.add_edges_from((u, v) for u, v in g.edges if not g.nodes[u]["stateful"])
+    cond = nx.condensation(h)
+
+    def key(c):
+        first = min(cond.nodes[c]["members"])
+        b = g.nodes[first]["block"]
+        return f"{b.kind.opcode:02d}{sum(len(t) for t in b.sums.values()):03d}{first}"
+    order = []
+    for c in nx.lexicographical_topological_sort(cond, key=key):
+        members = cond.nodes[c]["members"]
+        if len(members) == 1 and not h.has_edge(next(iter(members)), next(iter(members))):
+            order.append(next(iter(members)))
+            continue
+        sub = h.subgraph(members).copy()
+        tears = sorted(n for n in members if g.nodes[n]["highgain"])
+        sub.remove_edges_from([(u, v) for u, v in list(sub.edges) if u in tears])
+        order.append(("loop", list(nx.lexicographical_topological_sort(sub)), tears))
+    return order
+
+
+def _patches():
+    from arrow_analog.bench import synthetic_sheet
+    from arrow_analog.flight.arrow import PATCH
+    from arrow_analog.netlist import load_patch
+    yield "arrow", load_patch(Path(PATCH))
+    for f in sorted(EXAMPLES.glob("*.yaml")):
+        text = f.read_text()
+        if "blocks:" in text and "scenario:" not in text and "sweep:" not in text:
+            yield f.stem, load_patch(f)
+    yield "stateful", loads(STATEFUL, "stateful.yaml")
+    for seed in (1958, 7):
+        yield f"bench{seed}", build_patch([(f"<{seed}>", synthetic_sheet(seed))])
+
+
+@pytest.mark.parametrize("name, patch", list(_patches()), ids=lambda x: x if isinstance(x, str) else "")
+def test_the_graph_passes_give_networkx_answers(name, patch):
+    g = graph.patch_graph(patch)
+    ref = nx.DiGraph()
+    ref.add_nodes_from(g.nodes(data=True))
+    ref.add_edges_from((u, v, g.edges[u, v]) for u, v in g.edges)
+    assert list(ref.edges) == list(g.edges) and list(ref.nodes) == list(g.nodes)
+    assert graph.evaluation_order(g) == _reference_order(g)
+    h = graph.algebraic_graph(g)
+    href = nx.DiGraph(list(h.edges))
+    href.add_nodes_from(h)
+    assert sorted(map(sorted, graph.strongly_connected_components(h))) == \
+        sorted(map(sorted, nx.strongly_connected_components(href)))
+    for n in list(h)[::7]:
+        assert graph.ancestors(h, n) == nx.ancestors(href, n)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_the_graph_algorithms_agree_with_networkx_on_random_graphs(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 30))
+    edges = {(int(u), int(v)) for u, v in rng.integers(0, n, size=(int(rng.integers(0, 3 * n)), 2))}
+    g, ref = graph.Digraph(), nx.DiGraph()
+    for k in range(n):
+        g.add_node(f"b{k:02d}")
+        ref.add_node(f"b{k:02d}")
+    for u, v in sorted(edges):
+        g.add_edge(f"b{u:02d}", f"b{v:02d}")
+        ref.add_edge(f"b{u:02d}", f"b{v:02d}")
+    assert sorted(map(sorted, graph.strongly_connected_components(g))) == \
+        sorted(map(sorted, nx.strongly_connected_components(ref)))
+    for node in g:
+        assert graph.ancestors(g, node) == nx.ancestors(ref, node)
+    cycle = graph.find_cycle(g)
+    if nx.is_directed_acyclic_graph(ref):
+        assert cycle is None
+        key = {node: str(rng.random()) for node in g}.get
+        assert graph.topological_sort(g, key) == list(nx.lexicographical_topological_sort(ref, key))
+        assert graph.topological_sort(g) == list(nx.lexicographical_topological_sort(ref))
+    else:
+        assert cycle and len(set(cycle)) == len(cycle)
+        assert all(ref.has_edge(a, b) for a, b in zip(cycle, cycle[1:] + cycle[:1]))
+        with pytest.raises(ValueError, match="cycle"):
+            graph.topological_sort(g)
+    sub = g.subgraph(list(g)[::2])
+    assert list(sub) == list(g)[::2] and sorted(sub.edges) == sorted(ref.subgraph(list(g)[::2]).edges)
