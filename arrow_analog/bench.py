@@ -301,13 +301,30 @@ def _command_seconds(argv, repeat, cwd=None):
     return _time(lambda: subprocess.run(cmd, capture_output=True, check=True, cwd=cwd, env=env), repeat)
 
 
+def _fresh_engine(path, t_end: float) -> str:
+    """Which engine ``run(t_end)`` of a patch takes by default in a fresh process, and what that process loaded."""
+    import os
+    from pathlib import Path
+    script = ("import sys, arrow_analog\n"
+              f"r = arrow_analog.load({str(path)!r}).run({t_end!r})\n"
+              "print(r.engine, ', '.join(m for m in ('numba', 'scipy', 'networkx', 'matplotlib') if m in sys.modules)"
+              " or 'none of numba, scipy, networkx, matplotlib')\n")
+    here = str(Path(__file__).resolve().parents[1])
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)}
+    ran, _, loaded = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True,
+                                    env=env).stdout.strip().partition(" ")
+    return f"the {ran} (loaded: {loaded})"
+
+
 def startup(repeat: int) -> dict:
     """The start-up lines: ``--version``, a cached run of decay, and the default job's whole command
-    (trim, modes, the 30 s flight, its files), each the wall time of a fresh process."""
+    (trim, modes, the 30 s flight, its files), each the wall time of a fresh process (the median of
+    ``repeat``, at most 3 for the default job); and which engine the decay run takes there."""
     import tempfile
     out = {}
+    decay = data_path("examples", "decay.yaml")
     for key, argv, what in (("version", ["--version"], "'arrow-analog --version'"),
-                            ("decay", ["run", str(data_path("examples", "decay.yaml")), "--t-end", "1"],
+                            ("decay", ["run", str(decay), "--t-end", "1"],
                              "cached 'arrow-analog run examples/decay.yaml --t-end 1'"),
                             ("default", ["run"], "the default job, 'arrow-analog run' (its files in a temporary folder)")):
         n = repeat if key != "default" else min(repeat, 3)
@@ -315,6 +332,8 @@ def startup(repeat: int) -> dict:
             med, lo, hi = _command_seconds(argv, n, cwd=cwd)
         out[key] = med
         print(f"start-up: {what}: {med:.2f} s wall (median of {n}; min {lo:.2f}, max {hi:.2f})")
+        if key == "decay":
+            print(f"start-up: the decay run's engine in a fresh process: {_fresh_engine(decay, 1.0)}")
     return out
 
 

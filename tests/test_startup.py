@@ -166,3 +166,9 @@ def test_the_graph_algorithms_agree_with_networkx_on_random_graphs(seed):
             graph.topological_sort(g)
     sub = g.subgraph(list(g)[::2])
     assert list(sub) == list(g)[::2] and sorted(sub.edges) == sorted(ref.subgraph(list(g)[::2]).edges)
+
+
+def test_the_bench_says_which_engine_a_fresh_decay_run_takes():
+    from arrow_analog import bench
+    assert bench._fresh_engine(EXAMPLES / "decay.yaml", 1.0) == \
+        "the oracle (loaded: none of numba, scipy, networkx, matplotlib)"
