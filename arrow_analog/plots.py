@@ -247,18 +247,21 @@ def _face(ax, title):
 
 
 def _scale(ax, v0, v1, major, minor, label=lambda v: f"{v:g}", a0=-135.0, a1=135.0, r=1.0, size=7):
-    """Ticks and numerals of a dial."""
+    """Ticks and numerals of a dial (the ticks one collection: a line each cost a tenth of the panel's time)."""
+    from matplotlib.collections import LineCollection
     n = int(round((v1 - v0) / minor))
+    ticks, widths = [], []
     for i in range(n + 1):
         v = v0 + i * minor
         ang = _dial_angle(v, v0, v1, a0, a1)
         is_major = abs(((v - v0) / major) - round((v - v0) / major)) < 1e-6
-        x0, y0 = _polar(ang, r * (0.82 if is_major else 0.9))
-        x1, y1 = _polar(ang, r * 0.99)
-        ax.plot([x0, x1], [y0, y1], color=_INK, lw=1.6 if is_major else 0.8, zorder=2)
+        ticks.append([_polar(ang, r * (0.82 if is_major else 0.9)), _polar(ang, r * 0.99)])
+        widths.append(1.6 if is_major else 0.8)
         if is_major:
             xt, yt = _polar(ang, r * 0.66)
             ax.text(xt, yt, label(v), color=_INK, fontsize=size, ha="center", va="center", zorder=2)
+    ax.add_collection(LineCollection(ticks, colors=_INK, linewidths=widths, capstyle="projecting", zorder=2),
+                      autolim=False)
 
 
 def _needle(ax, length=0.85, width=2.2, color=_NEEDLE, tail=0.15):
