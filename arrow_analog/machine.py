@@ -158,8 +158,8 @@ class Machine:
         the oracle if the run is small and this process has not loaded the
         compiled kernel (it is done before numba would have loaded:
         :func:`arrow_analog.oracle.sooner`), else the patch's generated
-        kernel if it is compiled, else the records interpreter; "generated" (compiled now if it is not in the cache),
-        "interpreter" ("numba" is its old name) or "oracle" (the interpreter as
+        kernel if it is compiled, else the records interpreter; "generated"
+        (compiled now if it is not in the cache), "interpreter" ("numba" is its old name) or "oracle" (the interpreter as
         plain Python).  All give the same recording and overloads, bit for
         bit; ``Recording.engine`` says which ran.  ``events``: an object that
         changes the run's parameters or input tables as it goes
@@ -273,7 +273,8 @@ class Machine:
         return other
 
     def _work(self, t_end, dt, method):
-        """The size of a run (:func:`arrow_analog.oracle.work`), or None if its arguments are wrong (:meth:`_plan` says how)."""
+        """The size of a run (:func:`arrow_analog.oracle.work`), or None if its arguments are wrong (for :meth:`_plan`
+        to say how)."""
         try:
             return oracle.work(int(round(t_end / dt)), _method(method).stages, len(self.program.block_names))
         except (SettingError, TypeError, ValueError, OverflowError, ZeroDivisionError):

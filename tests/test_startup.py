@@ -12,10 +12,10 @@ import pytest
 
 import arrow_analog
 from arrow_analog import graph, machine, oracle
-from arrow_analog.netlist import build_patch, loads
+from arrow_analog.netlist import build_patch
 
-from conftest import EXAMPLES, ROOT, STATEFUL
-
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
 HEAVY = ("numba", "scipy", "networkx", "matplotlib")
 
 
@@ -115,13 +115,20 @@ def _patches():
         text = f.read_text()
         if "blocks:" in text and "scenario:" not in text and "sweep:" not in text:
             yield f.stem, load_patch(f)
-    yield "stateful", loads(STATEFUL, "stateful.yaml")
     for seed in (1958, 7):
         yield f"bench{seed}", build_patch([(f"<{seed}>", synthetic_sheet(seed))])
 
 
 @pytest.mark.parametrize("name, patch", list(_patches()), ids=lambda x: x if isinstance(x, str) else "")
 def test_the_graph_passes_give_networkx_answers(name, patch):
+    _same_as_networkx(patch)
+
+
+def test_the_graph_passes_give_networkx_answers_on_the_stateful_patch(stateful):
+    _same_as_networkx(stateful.machine.patch)                   # a loop, a relay, a servo
+
+
+def _same_as_networkx(patch):
     g = graph.patch_graph(patch)
     ref = nx.DiGraph()
     ref.add_nodes_from(g.nodes(data=True))
