@@ -94,7 +94,7 @@ OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR, NONFINITE = pure.OK, pure.HALTED, pure
 #
 # * the compiled kernel's start-up in a process that has not imported it: importing numba (and the scipy
 #   its BLAS check pulls in), then loading its cached machine code and its typing and lowering registries
-#   at the first call: 1.0-1.9 s before the first step (interpreter 1.07-1.87 s, generated 0.95-1.04 s);
+#   at the first call: 0.9-1.9 s before the first step (interpreter 1.08-1.87 s, generated 0.95-1.04 s);
 #   after that a step costs microseconds;
 # * the oracle, per block evaluated (a step is one evaluation per Runge-Kutta stage), counting the
 #   evaluation's own work as two blocks more: 2.5 us (examples/card_sweep), 4.3 (decay), 5.5 (oscillator),
