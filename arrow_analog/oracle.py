@@ -57,6 +57,8 @@ class _Types:
     """``numba.types``: the kernel's signatures (:data:`~arrow_analog.kernel.EVALUATE`) as names."""
 
     def __getattr__(self, name: str) -> _Type:
+        if name.startswith("__"):              # copy, pickle and inspect ask for dunders: there are none
+            raise AttributeError(name)
         return _Type(name)
 
 
