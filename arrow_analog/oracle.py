@@ -105,7 +105,10 @@ OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR, NONFINITE = pure.OK, pure.HALTED, pure
 #
 # So a run of 100,000 such units takes the oracle 0.25-0.5 s as a rule, 1.07 s at the worst seen: before
 # numba would have loaded.  Larger runs go to the compiled kernel.  examples/decay.yaml for 1 s (1,000
-# RK4 steps, 2 blocks) is 16,000; for 10 s, 160,000.
+# RK4 steps, 2 blocks) is 16,000; for 10 s, 160,000.  At the threshold, whole commands in fresh processes
+# (medians of 5, load average 3.9): decay for 6 s and division for 4 s (96,000 units each) took 1.22 s
+# and 1.23 s on the oracle, 2.2-2.3 s on either compiled engine.  The typical patch would still gain
+# somewhat above it; the threshold is where the slowest patch seen breaks even, so auto never loses much.
 ORACLE_WORK = 100_000
 
 
