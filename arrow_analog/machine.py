@@ -88,12 +88,13 @@ class Machine:
         """(the step function, the engine that runs) for ``engine`` (see :data:`ENGINES`).
 
         ``work`` is the run's size (:func:`arrow_analog.oracle.work`), if known: "auto" gives a small run
-        to the oracle while this process has not loaded the compiled kernel (:func:`arrow_analog.oracle.sooner`).
+        to the oracle while this process has not loaded the compiled kernel and the oracle's budget in it
+        is not spent (:func:`arrow_analog.oracle.take`).
         """
         engine = engine_named(engine)
         if engine not in ENGINES:
             raise SettingError(f"engine is one of {', '.join(ENGINES)}, not {engine!r}")
-        if engine == "auto" and work is not None and not _compiled_loaded() and oracle.sooner(work):
+        if engine == "auto" and work is not None and not _compiled_loaded() and oracle.take(work):
             return oracle.run, "oracle"
         if engine in ("auto", "generated"):
             from . import codegen

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import importlib.util
 import sys
+import threading
 
 
 # --------------------------------------------------------------------------- numba's names, as stand-ins
@@ -109,6 +110,9 @@ OK, HALTED, LOOP_DIVERGED, LOOP_SINGULAR, NONFINITE = pure.OK, pure.HALTED, pure
 # (medians of 5, load average 3.9): decay for 6 s and division for 4 s (96,000 units each) took 1.22 s
 # and 1.23 s on the oracle, 2.2-2.3 s on either compiled engine.  The typical patch would still gain
 # somewhat above it; the threshold is where the slowest patch seen breaks even, so auto never loses much.
+# The budget is the process's (take): many small runs in one process (a script's loop) go to the oracle
+# until it has done ORACLE_WORK in all, then to the compiled kernel, so a process spends on the oracle at
+# most what loading numba costs: at worst about twice the better choice, made without knowing the future.
 ORACLE_WORK = 100_000
 
 
@@ -117,7 +121,23 @@ def work(n_steps: int, n_stages: int, n_blocks: int) -> int:
     return n_steps * n_stages * (n_blocks + 2)
 
 
-def sooner(work: int) -> bool:
-    """Whether the oracle makes a run of this size (:func:`work`) before numba would have loaded the
-    compiled kernel: what ``Machine.run(engine="auto")`` asks of a run in a process without it."""
-    return work <= ORACLE_WORK
+def sooner(work: int, taken: int = 0) -> bool:
+    """Whether the oracle makes a run of this size (:func:`work`), after the ``taken`` it has made in this
+    process, before numba would have loaded the compiled kernel: the budget is the process's, so that
+    many small runs (a script's loop) go to the compiled kernel once it would have paid for itself."""
+    return taken + work <= ORACLE_WORK
+
+
+_taken = 0                    # the work "auto" has given the oracle in this process
+_lock = threading.Lock()
+
+
+def take(work: int) -> bool:
+    """What ``Machine.run(engine="auto")`` asks in a process without the compiled kernel: whether the
+    oracle takes this run (:func:`sooner`, counting what it took before); if it does, it is counted."""
+    global _taken
+    with _lock:
+        if not sooner(work, _taken):
+            return False
+        _taken += work
+        return True

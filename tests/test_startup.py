@@ -40,6 +40,7 @@ def test_the_oracle_takes_a_small_run_and_the_compiled_kernel_a_large_one():
 @pytest.mark.parametrize("loaded", [False, True])
 def test_auto_gives_the_oracle_a_small_run_only_where_the_compiled_kernel_is_not_loaded(monkeypatch, loaded):
     monkeypatch.setattr(machine, "_compiled_loaded", lambda: loaded)
+    monkeypatch.setattr(oracle, "_taken", 0)
     m = arrow_analog.load(EXAMPLES / "decay.yaml")
     small, large = m._work(1.0, 1e-3, "rk4"), m._work(10.0, 1e-3, "rk4")
     ran_small = m._step_function("auto", small)[1]
@@ -48,6 +49,18 @@ def test_auto_gives_the_oracle_a_small_run_only_where_the_compiled_kernel_is_not
     assert m._step_function("auto")[1] in ("generated", "interpreter")            # size unknown: compiled
     assert m._step_function("interpreter", small)[1] == "interpreter"            # asked for: always that one
     assert m._step_function("oracle", large)[1] == "oracle"
+
+
+def test_the_oracles_budget_is_the_processs_many_small_runs_go_compiled_once_it_is_spent(monkeypatch):
+    monkeypatch.setattr(machine, "_compiled_loaded", lambda: False)
+    monkeypatch.setattr(oracle, "_taken", 0)
+    m = arrow_analog.load(EXAMPLES / "decay.yaml")
+    small = m._work(1.0, 1e-3, "rk4")                           # 16,000: six of them fit in 100,000
+    ran = [m._step_function("auto", small)[1] for _ in range(8)]
+    assert ran[:6] == ["oracle"] * 6 and ran[6] in ("generated", "interpreter") and ran[7] == ran[6]
+    assert oracle._taken == 6 * small
+    assert not oracle.sooner(small, 6 * small) and oracle.sooner(4000, 6 * small) and not oracle.sooner(4001, 6 * small)
+    assert m._step_function("oracle", small)[1] == "oracle" and oracle._taken == 6 * small   # not auto: not counted
 
 
 def test_a_small_run_of_the_command_loads_no_numba_scipy_networkx_or_matplotlib(tmp_path):
