@@ -2,7 +2,7 @@
 
 The pipeline a patch goes through, one module a step::
 
-    netlist   (YAML sheets -> Patch)        graph    (Patch -> block graph, passes)
+    netlist   (YAML sheets -> Patch)        graph    (Patch -> networkx graph, passes)
     program   (graph -> flat arrays)        kernel   (numba fixed-step Runge-Kutta, 4 tableaux)
     recording (traces, overloads)           machine  (load(), Machine.run())
 
@@ -20,7 +20,7 @@ from .errors import AnalogError, LoopError, PatchError, SettingError
 __version__ = "0.3.0"
 
 #: the names the package gives, and the module each lives in: imported when first asked for, so that
-#: ``import arrow_analog`` (and ``arrow-analog --version``) does not load numba or numpy
+#: ``import arrow_analog`` (and ``arrow-analog --version``) does not load numba, networkx or numpy
 _LAZY = {"load": "machine", "load_string": "machine", "Machine": "machine", "Recording": "recording",
          "load_cards": "cards"}
 

@@ -307,8 +307,8 @@ def _fresh_engine(path, t_end: float) -> str:
     from pathlib import Path
     script = ("import sys, arrow_analog\n"
               f"r = arrow_analog.load({str(path)!r}).run({t_end!r})\n"
-              "print(r.engine, ', '.join(m for m in ('numba', 'scipy', 'networkx', 'matplotlib') if m in sys.modules)"
-              " or 'none of numba, scipy, networkx, matplotlib')\n")
+              "print(r.engine, ', '.join(m for m in ('numba', 'scipy', 'matplotlib') if m in sys.modules)"
+              " or 'none of numba, scipy, matplotlib')\n")
     here = str(Path(__file__).resolve().parents[1])
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)}
     ran, _, loaded = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True,

@@ -54,12 +54,13 @@ import math
 from collections import namedtuple
 from dataclasses import dataclass
 
+import networkx as nx
 import numpy as np
 
 from . import elements as E
 from .cards import load_cards
 from .errors import PatchError, Problem, SettingError
-from .graph import algebraic_graph, ancestors, evaluation_order, net_of, patch_graph, validate
+from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
 from .netlist import Patch
 
 Arrays = namedtuple("Arrays", [
@@ -441,5 +442,5 @@ def derivative_cone(g) -> set:
     cone = set()
     for n, d in g.nodes(data=True):
         if d["stateful"]:
-            cone |= ancestors(h, n)
+            cone |= nx.ancestors(h, n)
     return {n for n in cone if not g.nodes[n]["stateful"]}

@@ -1,22 +1,20 @@
-"""Start-up: a small run goes to the oracle and loads neither numba nor scipy nor networkx; the graph
-passes give networkx's answers without it.  Nothing here is timed: the choice is a function of the run's size."""
+"""Start-up: a small run goes to the oracle and loads neither numba nor scipy nor matplotlib.  Nothing here is
+timed: the choice is a function of the run's size."""
 import json
 import os
 import subprocess
 import sys
 from pathlib import Path
 
-import networkx as nx
 import numpy as np
 import pytest
 
 import arrow_analog
-from arrow_analog import graph, machine, oracle
-from arrow_analog.netlist import build_patch
+from arrow_analog import machine, oracle
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
-HEAVY = ("numba", "scipy", "networkx", "matplotlib")
+HEAVY = ("numba", "scipy", "matplotlib")
 
 
 def _python(script: str, *args) -> str:
@@ -63,7 +61,7 @@ def test_the_oracles_budget_is_the_processs_many_small_runs_go_compiled_once_it_
     assert m._step_function("oracle", small)[1] == "oracle" and oracle._taken == 6 * small   # not auto: not counted
 
 
-def test_a_small_run_of_the_command_loads_no_numba_scipy_networkx_or_matplotlib(tmp_path):
+def test_a_small_run_of_the_command_loads_no_numba_scipy_or_matplotlib(tmp_path):
     script = ("import sys\n"
               "from arrow_analog.cli import main\n"
               "code = main(sys.argv[1:])\n"
@@ -94,101 +92,7 @@ def test_the_oracle_path_is_the_interpreter_bit_for_bit_on_the_examples(tmp_path
         assert overloads == [[o.element, o.first_time, o.peak] for o in rec.overloads]
 
 
-# --------------------------------------------------------------------------- the graph passes without networkx
-def _reference_order(g):
-    """evaluation_order as it was written over networkx (the reference the graph module's own sort must give)."""
-    h = nx.DiGraph()
-    h.add_nodes_from(g.nodes(data=True))
-    h.add_edges_from((u, v) for u, v in g.edges if not g.nodes[u]["stateful"])
-    cond = nx.condensation(h)
-
-    def key(c):
-        first = min(cond.nodes[c]["members"])
-        b = g.nodes[first]["block"]
-        return f"{b.kind.opcode:02d}{sum(len(t) for t in b.sums.values()):03d}{first}"
-    order = []
-    for c in nx.lexicographical_topological_sort(cond, key=key):
-        members = cond.nodes[c]["members"]
-        if len(members) == 1 and not h.has_edge(next(iter(members)), next(iter(members))):
-            order.append(next(iter(members)))
-            continue
-        sub = h.subgraph(members).copy()
-        tears = sorted(n for n in members if g.nodes[n]["highgain"])
-        sub.remove_edges_from([(u, v) for u, v in list(sub.edges) if u in tears])
-        order.append(("loop", list(nx.lexicographical_topological_sort(sub)), tears))
-    return order
-
-
-def _patches():
-    from arrow_analog.bench import synthetic_sheet
-    from arrow_analog.flight.arrow import PATCH
-    from arrow_analog.netlist import load_patch
-    yield "arrow", load_patch(Path(PATCH))
-    for f in sorted(EXAMPLES.glob("*.yaml")):
-        text = f.read_text()
-        if "blocks:" in text and "scenario:" not in text and "sweep:" not in text:
-            yield f.stem, load_patch(f)
-    for seed in (1958, 7):
-        yield f"bench{seed}", build_patch([(f"<{seed}>", synthetic_sheet(seed))])
-
-
-@pytest.mark.parametrize("name, patch", list(_patches()), ids=lambda x: x if isinstance(x, str) else "")
-def test_the_graph_passes_give_networkx_answers(name, patch):
-    _same_as_networkx(patch)
-
-
-def test_the_graph_passes_give_networkx_answers_on_the_stateful_patch(stateful):
-    _same_as_networkx(stateful.machine.patch)                   # a loop, a relay, a servo
-
-
-def _same_as_networkx(patch):
-    g = graph.patch_graph(patch)
-    ref = nx.DiGraph()
-    ref.add_nodes_from(g.nodes(data=True))
-    ref.add_edges_from((u, v, g.edges[u, v]) for u, v in g.edges)
-    assert list(ref.edges) == list(g.edges) and list(ref.nodes) == list(g.nodes)
-    assert graph.evaluation_order(g) == _reference_order(g)
-    h = graph.algebraic_graph(g)
-    href = nx.DiGraph(list(h.edges))
-    href.add_nodes_from(h)
-    assert sorted(map(sorted, graph.strongly_connected_components(h))) == \
-        sorted(map(sorted, nx.strongly_connected_components(href)))
-    for n in list(h)[::7]:
-        assert graph.ancestors(h, n) == nx.ancestors(href, n)
-
-
-@pytest.mark.parametrize("seed", range(40))
-def test_the_graph_algorithms_agree_with_networkx_on_random_graphs(seed):
-    rng = np.random.default_rng(seed)
-    n = int(rng.integers(1, 30))
-    edges = {(int(u), int(v)) for u, v in rng.integers(0, n, size=(int(rng.integers(0, 3 * n)), 2))}
-    g, ref = graph.Digraph(), nx.DiGraph()
-    for k in range(n):
-        g.add_node(f"b{k:02d}")
-        ref.add_node(f"b{k:02d}")
-    for u, v in sorted(edges):
-        g.add_edge(f"b{u:02d}", f"b{v:02d}")
-        ref.add_edge(f"b{u:02d}", f"b{v:02d}")
-    assert sorted(map(sorted, graph.strongly_connected_components(g))) == \
-        sorted(map(sorted, nx.strongly_connected_components(ref)))
-    for node in g:
-        assert graph.ancestors(g, node) == nx.ancestors(ref, node)
-    cycle = graph.find_cycle(g)
-    if nx.is_directed_acyclic_graph(ref):
-        assert cycle is None
-        key = {node: str(rng.random()) for node in g}.get
-        assert graph.topological_sort(g, key) == list(nx.lexicographical_topological_sort(ref, key))
-        assert graph.topological_sort(g) == list(nx.lexicographical_topological_sort(ref))
-    else:
-        assert cycle and len(set(cycle)) == len(cycle)
-        assert all(ref.has_edge(a, b) for a, b in zip(cycle, cycle[1:] + cycle[:1]))
-        with pytest.raises(ValueError, match="cycle"):
-            graph.topological_sort(g)
-    sub = g.subgraph(list(g)[::2])
-    assert list(sub) == list(g)[::2] and sorted(sub.edges) == sorted(ref.subgraph(list(g)[::2]).edges)
-
-
 def test_the_bench_says_which_engine_a_fresh_decay_run_takes():
     from arrow_analog import bench
     assert bench._fresh_engine(EXAMPLES / "decay.yaml", 1.0) == \
-        "the oracle (loaded: none of numba, scipy, networkx, matplotlib)"
+        "the oracle (loaded: none of numba, scipy, matplotlib)"
