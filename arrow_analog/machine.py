@@ -38,7 +38,7 @@ from .program import Program, compile_patch
 from .recording import NetInfo, Overload, Recording, Tape
 
 #: steps per kernel call: a long run is made in chunks (bit-identical to one call), with progress between
-CHUNK_STEPS = {"generated": 20000, "interpreter": 20000, "oracle": 500}
+CHUNK_STEPS = {"generated": 20000, "interpreter": 20000, "oracle": 500, "lanes": 20000}
 #: a recording larger than this streams to a temporary file as it is made, instead of into memory
 STREAM_BYTES = 512 * 2**20
 #: what ``engine=`` takes: "auto" (the default) is the generated kernel where it is compiled (or in the cache),
@@ -171,8 +171,8 @@ class Machine:
 
     def run_batch(self, variants, t_end: float, dt: float = 1e-3, method: str = "rk4", every: int = 1,
                   record=None, modes=None, halt_on_overload: bool = False, engine: str | None = None,
-                  threads: int | None = None, reduce=None) -> list:
-        """Run N variants of this patch at once, on threads across the cores: one result per variant, in order.
+                  threads: int | None = None, reduce=None, lanes: int | None = None) -> list:
+        """Run N variants of this patch at once: one result per variant, in order.
 
         Each variant is a mapping of what :meth:`run` takes per run:
         ``set`` (``{"BLOCK.PARAM": value}``), ``x0``, ``inputs`` and
@@ -181,24 +181,34 @@ class Machine:
         gives), for which the patch is compiled once (a card set is patch
         content: its program, and its generated kernel, are its own; the
         machine's settings go with it); the rest (``t_end``, ``dt``, ``method``, ``every``,
-        ``record``, ``halt_on_overload``, ``engine``) is the batch's.  Every
-        variant runs the same kernel, chosen once (``engine`` as in
-        :meth:`run`); each is its own run of :func:`arrow_analog.kernel.run`,
-        which releases the GIL, on one of ``threads`` threads (default: one
-        per core).  What is shared is the patch, its program and its kernel,
-        compiled once, and the set-up; a variant's recording and overloads
-        are the single run's, bit for bit.
+        ``record``, ``halt_on_overload``, ``engine``) is the batch's.
+
+        How they run (``engine``):
+
+        * ``"lanes"``: the variants of one card set are *lanes* of one call
+          of the lanes interpreter (:mod:`arrow_analog.lanes`), ``lanes`` of
+          them at a time (default :data:`LANES`), each record's arithmetic
+          done for every lane in a row: the cost of interpreting the patch
+          program is paid once for all of them.  The calls run on
+          ``threads`` threads (default: one per core), each a group of lanes.
+        * ``"auto"`` (the default): lanes, for a card set with at least
+          :data:`LANES_FROM` variants; otherwise as ``run``'s ``auto``.
+        * ``"generated"``, ``"interpreter"``, ``"oracle"``: each variant is
+          its own run of that engine, as :meth:`run` makes it, on the threads.
+
+        Whichever runs, a variant's recording and overloads are the single
+        run's, bit for bit (``Recording.engine`` says which ran).
 
         Memory: a variant's recording holds ``record`` (default: every net)
         every ``every`` steps.  ``reduce`` (a function of a
         :class:`Recording`, or ``"peaks"``: ``{net: max |volts|}``) is applied
         to each variant's recording as soon as it is made, in its thread, and
-        its result is kept instead, so that only ``threads`` recordings are
-        ever held at once.
+        its result is kept instead, so that only the recordings of the lanes
+        in hand are ever held at once.
 
         A variant whose run fails (:class:`LoopError`, :class:`NonFiniteError`)
         has that error in its place, so that one bad variant does not lose
-        the others; Ctrl-C stops the batch once the lanes in hand are done; a variant that cannot be run at all (an unknown key,
+        the others (in lanes, it stops alone); Ctrl-C stops the batch once the lanes in hand are done; a variant that cannot be run at all (an unknown key,
         parameter or net, a bad signal) raises :class:`SettingError` (or
         :class:`PatchError`) naming the variant, before anything runs.
         """
@@ -208,24 +218,34 @@ class Machine:
             reduce = _peaks
         elif reduce is not None and not callable(reduce):
             raise SettingError(f"reduce is a function of a Recording or 'peaks', not {reduce!r}")
-        machines = {}                        # id of a card set -> (its machine, step function, engine)
-
-        def machine_for(cards):
-            if cards is None:
-                key = None
-            else:
-                key = cards if isinstance(cards, str) else id(cards)
-            if key not in machines:
-                m = self if cards is None else self._with_cards(cards)
-                machines[key] = (m, *m._step_function(engine))
-            return machines[key]
-        plans = []
+        asked = engine_named(engine)
+        if asked not in ENGINES and asked != "lanes":
+            raise SettingError(f"engine is one of {', '.join(ENGINES + ('lanes',))}, not {asked!r}")
+        if lanes is None:
+            lanes = LANES
+        if isinstance(lanes, bool) or int(lanes) != lanes or lanes < 1:
+            raise SettingError(f"lanes must be a whole number >= 1, not {lanes}")
+        counts = {}                          # how many variants each card set has (lanes need enough of them)
         for i, var in enumerate(variants):
             if not isinstance(var, dict):
                 raise SettingError(f"variant {i}: a mapping of {', '.join(VARIANT_KEYS)}, not {var!r}")
             unknown = [k for k in var if k not in VARIANT_KEYS]
             if unknown:
                 raise SettingError(f"variant {i}: {unknown[0]!r} is not one of {', '.join(VARIANT_KEYS)}")
+            counts[_card_key(var.get("cards"))] = counts.get(_card_key(var.get("cards")), 0) + 1
+        machines = {}                        # card set -> (its machine, step function, engine)
+
+        def machine_for(cards):
+            key = _card_key(cards)
+            if key not in machines:
+                m = self if cards is None else self._with_cards(cards)
+                if asked == "lanes" or (asked == "auto" and counts[key] >= LANES_FROM):
+                    machines[key] = (m, None, "lanes")
+                else:
+                    machines[key] = (m, *m._step_function(asked))
+            return machines[key]
+        plans = []
+        for i, var in enumerate(variants):
             try:
                 m, step_fn, ran = machine_for(var.get("cards"))
                 plans.append((m, step_fn, m._plan(t_end, dt, method, every, record, var.get("set"),
@@ -237,19 +257,69 @@ class Machine:
             threads = os.cpu_count() or 1
         if isinstance(threads, bool) or int(threads) != threads or threads < 1:
             raise SettingError(f"threads must be a whole number >= 1, not {threads}")
+        threads = int(threads)
+
+        def kept(result):
+            if reduce is not None and not isinstance(result, BaseException):
+                return reduce(result)
+            return result
 
         def lane(item):
             m, step_fn, plan = item
             status, n_at = m._drive(plan, step_fn, halt_on_overload, False, None)
-            result = m._finish(plan, status, n_at, False)
-            if reduce is not None and not isinstance(result, BaseException):
-                result = reduce(result)
-            return result
+            return [kept(m._finish(plan, status, n_at, False))]
 
-        if threads == 1 or len(plans) <= 1:
-            return [lane(p) for p in plans]
-        with concurrent.futures.ThreadPoolExecutor(max_workers=int(threads)) as pool:
-            return list(pool.map(lane, plans))   # a fault (Ctrl-C) cancels the lanes not started
+        def lane_group(items):
+            m = items[0][0]
+            return [kept(result) for result in m._drive_lanes([p for _, _, p in items], halt_on_overload)]
+
+        work = []                            # (a function, its items): one call each, in order
+        by_set = {}
+        for item in plans:
+            if item[1] is None:
+                by_set.setdefault(id(item[0]), []).append(item)
+            else:
+                work.append((lane, item))
+        for group in by_set.values():        # groups of lanes, as even as the threads allow
+            n_groups = max(-(-len(group) // int(lanes)), min(threads, len(group)))
+            size = -(-len(group) // n_groups)
+            work.extend((lane_group, group[k:k + size]) for k in range(0, len(group), size))
+        order = {id(p): k for k, (_, _, p) in enumerate(plans)}
+        results = [None] * len(plans)
+
+        def place(fn, items, out):
+            for it, res in zip([items] if fn is lane else items, out):
+                results[order[id(it[2])]] = res
+
+        if threads == 1 or len(work) <= 1:
+            for fn, items in work:
+                place(fn, items, fn(items))
+            return results
+        with concurrent.futures.ThreadPoolExecutor(max_workers=threads) as pool:
+            for (fn, items), out in zip(work, pool.map(lambda w: w[0](w[1]), work)):
+                place(fn, items, out)     # a fault (Ctrl-C) cancels the calls not started
+        return results
+
+    def _drive_lanes(self, plans, halt) -> list:
+        """Step planned runs of this machine's program together as lanes (:mod:`arrow_analog.lanes`), chunk by
+        chunk onto their tapes; each one's result (a :class:`Recording` or the error it ended in), in order."""
+        from . import lanes
+        runs = [p.r for p in plans]
+        lr = lanes.pack(runs, self.program.arrays.tab_x.shape[0])
+        n_steps, dt, chunk = plans[0].n_steps, plans[0].dt, plans[0].chunk
+        n0 = 0
+        while True:
+            n1 = min(n0 + chunk, n_steps)
+            final = n1 == n_steps
+            live = lanes.run(lr, n0, n1, final, 0.0, dt, halt)
+            lanes.take(lr, runs)
+            for p in plans:
+                p.tape.take(p.r.recorder)
+            if final or live == 0:
+                break
+            n0 = n1
+        return [self._finish(p, status, n_at if status != kernel.OK else n_steps, False)
+                for p, (status, n_at) in zip(plans, lanes.unpack(lr, runs))]
 
     def _with_cards(self, cards) -> "Machine":
         """This patch compiled with another card set (a name, or ``{number: Card}``), with this machine's settings."""
@@ -471,6 +541,17 @@ class Machine:
             "has a singular Jacobian (the loop gain is zero: dividing by zero?)"
         b = self.patch.blocks[tears[0]]
         return f"{b.file}:{b.line}: loop {' -> '.join(body)} (high-gain {', '.join(tears)}) {why} at t = {t:g} s"
+
+
+#: lanes in one call of the lanes interpreter (:meth:`Machine.run_batch`), at most
+LANES = 32
+#: ``run_batch(engine="auto")`` runs a card set's variants as lanes when it has at least this many
+LANES_FROM = 4
+
+
+def _card_key(cards):
+    """What tells one variant's card set from another's: None (the patch's own), a set's name, or its object."""
+    return cards if cards is None or isinstance(cards, str) else id(cards)
 
 
 #: what a variant of :meth:`Machine.run_batch` may give

@@ -71,7 +71,7 @@ def _variants():
     ]
 
 
-@pytest.mark.parametrize("engine", ["interpreter", "generated"])
+@pytest.mark.parametrize("engine", ["lanes", "interpreter", "generated"])
 def test_batch_lanes_equal_single_runs(every_kind, engine):
     variants = _variants()
     assert len(variants[3]["x0"]) == every_kind.program.n_states
@@ -130,19 +130,20 @@ def test_bad_batch_options_refused(every_kind):
         every_kind.run_batch([{}], 0.1, reduce="max")
 
 
-def test_ctrl_c_drops_the_lanes_not_started(every_kind, monkeypatch):
+@pytest.mark.parametrize("engine, driver", [("interpreter", "_drive"), ("lanes", "_drive_lanes")])
+def test_ctrl_c_drops_the_lanes_not_started(every_kind, monkeypatch, engine, driver):
     """A KeyboardInterrupt while the batch runs: it is raised, and the lanes not yet started never run."""
-    real, started = Machine._drive, []
+    real, started = getattr(Machine, driver), []
 
     def drive(self, plan, *args):
         started.append(plan)
         if len(started) == 2:
             raise KeyboardInterrupt
         return real(self, plan, *args)
-    monkeypatch.setattr(Machine, "_drive", drive)
+    monkeypatch.setattr(Machine, driver, drive)
     with pytest.raises(KeyboardInterrupt):
-        every_kind.run_batch([{}] * 20, 5.0, record=["x"], threads=2)
-    assert len(started) < 20
+        every_kind.run_batch([{}] * 20, 5.0, record=["x"], threads=2, engine=engine, lanes=2)
+    assert len(started) < (20 if engine == "interpreter" else 10)
 
 
 #: two cards of the report's set, on a Mach servo swept by a ramp: what a card set changes

@@ -1,0 +1,773 @@
+"""Batch runs as lanes: one pass of the records interpreter steps many runs of one patch at once.
+
+A batch (:meth:`Machine.run_batch`) is many runs of one patch that differ
+only in what a run may change -- pot settings and every other parameter,
+ICs and the starting state, input signals, mode switches.  Their patch
+program is the same record for record, so the interpreter's cost of a
+record (reading its header, dispatching on its opcode, fetching its nets)
+need be paid once for all of them.  Here each net holds one voltage per
+*lane*, ``v[net, lane]``, and each record does its arithmetic for every
+lane in a row, the lanes innermost (so that the compiler may use the
+processor's vector instructions on them)::
+
+    summer:  for each input k:  for each lane l:  s[l] += gain[k] * v[net_k, l]
+
+Everything a lane computes is what :func:`arrow_analog.kernel.run` computes
+for its run alone, operation for operation in the same order (nothing is
+compiled with fastmath), so a lane's recording, overloads and status are the
+single run's to the bit (``tests/test_lanes.py``).  Where the lanes would
+take different paths, each goes its own way:
+
+* a high-gain loop is solved lane by lane: its body's records run for one
+  lane at a time, again and again, until the loop's LOOP_CLOSE settles it for
+  that lane, then for the next (each lane has its own Jacobians);
+* a card's wiper and an input's table are looked up per lane, each lane's
+  input tables its own (they follow the program's card tables in
+  ``tab_x``/``tab_y``, and each lane's input records point at its own);
+* mode switches, IC resets, relay memories, the overload latch and the
+  recorder are per lane;
+* a lane that stops -- a loop that does not settle, a NaN or infinity, the
+  first overload when the batch halts on it -- stops alone: what it had at
+  that moment is kept (its ``stop`` arrays), and the other lanes go on.  The
+  arithmetic of a stopped lane goes on in the vector loops, unread.
+
+:func:`pack` lays the lanes' prepared runs (:func:`arrow_analog.kernel.prepare`,
+one per run, as :meth:`Machine.run` makes them) side by side; :func:`run`
+steps them; :func:`take` moves each lane's recorded rows back into its own
+prepared run (whose tape takes them as a single run's would), and
+:func:`unpack` puts back each lane's state, latch and work space, so that the
+machine reads each lane's result from its prepared run exactly as it reads a
+single run's.
+"""
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from .elements import (CARD, CARD_BETA, DEADZONE, DEADZONE_D, DIODE, DIODE_BIAS, DIODE_FORWARD, HIGHGAIN,
+                       HIGHGAIN_GAIN, INPUT, INPUT_AMPLITUDE, INPUT_FREQ_HZ, INPUT_OFFSET, INPUT_PHASE_DEG,
+                       INPUT_SINE_OFFSET, LIMITER, LIMITER_HI, LIMITER_LO, LOOP_MAXIT, LOOP_TOL, MODE_IC, MODE_OP,
+                       MULTIPLIER, MULTIPLIER_K, POT, POT_FRACTION, RELAY, RELAY_HYSTERESIS, RESOLVER,
+                       RESOLVER_DEG_PER_VOLT, SERVO, SERVO_HI, SERVO_LO, SERVO_RATE, SERVO_WN, SERVO_ZETA, SUMMER,
+                       WATCH_INTEGRATOR, WATCH_TAPS)
+from .kernel import (BASE, DEG, FD, FINAL, HELD_BAND, HELD_DEMAND, ITER, LOOP_CHORD, LOOP_DIVERGED, LOOP_FD,
+                     LOOP_SINGULAR, LOOP_STALE, MU, NONFINITE, HALTED, OK, _between, _chord_step, _clip, _factor,
+                     _interp)
+from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
+
+#: a lane that is still running (its ``status``); any other value is the kernel status it stopped with
+RUNNING = -1
+
+#: the lanes' state: per lane, the kernel's State (``x[s, lane]`` ...)
+LaneState = namedtuple("LaneState", ["x", "xraw", "mode", "mem", "ic"])
+#: per lane, its mode switches (``n[lane, e]`` ..., ``count[lane]`` of them, ``next[lane]`` the next due)
+LaneEvents = namedtuple("LaneEvents", ["n", "state", "mode", "count", "next"])
+#: per lane, its recorded rows: ``t[lane, w]``, ``data[lane, w, k]``, ``row[lane]`` of them in hand
+LaneRecorder = namedtuple("LaneRecorder", ["every", "nets", "t", "data", "row"])
+#: per watched block and lane: the overload latch (``first[q, lane]`` ...)
+LaneLatch = namedtuple("LaneLatch", ["first", "peak", "steps"])
+#: scratch: nets, demands, stage derivatives, stage state, a summing input's sum per lane, a loop's workspace
+#: (J, R, dy, info, piv, have with the loops' rows lane by lane: row j * lanes + lane), each card's last segment
+#: per lane (where its search starts), and per lane at a commit: a first overload, the block that went NaN
+#: or infinite (-1: none)
+LaneWork = namedtuple("LaneWork", ["v", "dem", "K", "xs", "acc", "ws", "wiper", "fresh", "bad"])
+#: per lane: ``status`` (RUNNING, or how it stopped), the step it stopped at, the time, the loop or block that
+#: failed (``info``), and what it had when it stopped: nets, demands, state, relay memories
+Lanes = namedtuple("Lanes", ["status", "n_at", "err", "info", "v", "dem", "x", "xraw", "mode", "mem"])
+#: everything :func:`run` reads and writes, made by :func:`pack`
+#: (``rising[block]``: a card whose taps do not decrease, so that its search may start where its wiper was)
+LaneRun = namedtuple("LaneRun", ["arrays", "tableau", "par", "code", "lane_code", "tab_x", "tab_y", "rising",
+                                 "state", "events", "recorder", "latch", "work", "lanes"])
+
+
+def pack(runs, n_common: int) -> LaneRun:
+    """The prepared runs ``runs`` (of one program, one tableau, one recorder shape) side by side, as lanes.
+
+    What may differ from run to run is what a run may change: ``par``, the
+    input tables past the program's own ``n_common`` entries (and where each
+    input's records point: :meth:`Program.with_inputs` puts a run's tables
+    behind the program's), the state, ICs, modes and mode switches.  Each
+    lane's own tables are laid one after another behind the program's.
+    """
+    r0 = runs[0]
+    L = len(runs)
+    a0 = r0.arrays
+    tx, ty = [a0.tab_x[:n_common]], [a0.tab_y[:n_common]]
+    lane_code = np.empty((L, a0.code.shape[0]), dtype=np.int64)
+    at = n_common
+    for ln, r in enumerate(runs):
+        a = r.arrays
+        extra = a.tab_x.shape[0] - n_common
+        code = a.code.astype(np.int64)
+        if extra:
+            tx.append(a.tab_x[n_common:])
+            ty.append(a.tab_y[n_common:])
+            moved = (code != NONE) & (code >= n_common) & _aux_words(a)
+            code[moved] += at - n_common
+            at += extra
+        lane_code[ln] = code
+    col = lambda get: np.ascontiguousarray(np.stack([get(r) for r in runs], axis=-1))  # noqa: E731
+    ev = [r.events for r in runs]
+    n_ev = max(1, max(e.n.shape[0] for e in ev))
+    ev_n = np.full((L, n_ev), np.iinfo(np.int64).max, dtype=np.int64)
+    ev_s = np.zeros((L, n_ev), dtype=np.int64)
+    ev_m = np.zeros((L, n_ev), dtype=np.int64)
+    for ln, e in enumerate(ev):
+        k = e.n.shape[0]
+        ev_n[ln, :k], ev_s[ln, :k], ev_m[ln, :k] = e.n, e.state, e.mode
+    rc = r0.recorder
+    w0 = r0.work
+    J, R, dy, info, piv, have = w0.ws
+    nloop, nt = J.shape[0], J.shape[1]
+    ws = (np.zeros((nloop * L, nt, nt)), np.zeros_like(R), np.zeros_like(dy), np.zeros(1, dtype=np.int64),
+          np.zeros((nloop * L, nt), dtype=np.int64), np.zeros(nloop * L, dtype=np.int64))
+    nx, n_nets, n_blocks = r0.state.x.shape[0], w0.v.shape[0], w0.dem.shape[0]
+    return LaneRun(
+        arrays=a0, tableau=r0.tableau, par=col(lambda r: r.arrays.par), code=lane_code[0].copy(), lane_code=lane_code,
+        tab_x=np.concatenate(tx), tab_y=np.concatenate(ty), rising=_rising(a0),
+        state=LaneState(*(col(lambda r, k=k: r.state[k]) for k in range(5))),
+        events=LaneEvents(ev_n, ev_s, ev_m, np.array([e.n.shape[0] for e in ev], dtype=np.int64),
+                          np.array([e.next[0] for e in ev], dtype=np.int64)),
+        recorder=LaneRecorder(rc.every, rc.nets, np.zeros((L, rc.t.shape[0])), np.zeros((L,) + rc.data.shape),
+                              np.zeros(L, dtype=np.int64)),
+        latch=LaneLatch(*(col(lambda r, k=k: r.latch[k]) for k in range(3))),
+        work=LaneWork(col(lambda r: r.work.v), col(lambda r: r.work.dem), col(lambda r: r.work.K),
+                      col(lambda r: r.work.xs), np.zeros(L), ws, np.zeros((n_blocks, L), dtype=np.int64),
+                      np.zeros(L, dtype=np.bool_), np.full(L, -1, dtype=np.int64)),
+        lanes=Lanes(np.full(L, RUNNING, dtype=np.int64), np.full(L, -1, dtype=np.int64), np.zeros(L),
+                    np.zeros(L, dtype=np.int64), np.zeros((L, n_nets)), np.zeros((L, n_blocks)),
+                    np.zeros((L, nx)), np.zeros((L, nx)), np.zeros((L, nx), dtype=np.int64),
+                    np.zeros((L, n_blocks))),
+    )
+
+
+def _rising(a) -> np.ndarray:
+    """Per block: a card whose taps do not decrease."""
+    out = np.zeros(a.op.shape[0], dtype=np.bool_)
+    for i in np.nonzero(a.op == CARD)[0]:
+        k, n = int(a.aux[i]), int(a.aux2[i])
+        out[i] = bool(np.all(np.diff(a.tab_x[k:k + n]) >= 0.0))
+    return out
+
+
+def _aux_words(a) -> np.ndarray:
+    """A mask of ``code``: the table words (``aux``) of the input records, the only words a run's inputs move."""
+    mask = np.zeros(a.code.shape[0], dtype=bool)
+    code = a.code
+    for run in (a.commit_run, a.stage_run):
+        pc, pc1 = int(run[0]), int(run[1])
+        while pc < pc1:
+            w = int(code[pc])
+            op, n = w & 255, w >> 8
+            if op == INPUT:
+                mask[pc + HDR_AUX] = True
+            pc += HDR + n
+    return mask
+
+
+def take(lr: LaneRun, runs) -> None:
+    """Move each lane's recorded rows into its own prepared run's recorder (for its tape to take)."""
+    rc = lr.recorder
+    for ln, r in enumerate(runs):
+        k = int(rc.row[ln])
+        r.recorder.t[:k] = rc.t[ln, :k]
+        r.recorder.data[:k] = rc.data[ln, :k]
+        r.recorder.row[0] = k
+        rc.row[ln] = 0
+
+
+def unpack(lr: LaneRun, runs) -> list:
+    """Put back each lane's state, latch and work space into its prepared run: [(status, the step it stopped at)].
+
+    A lane that stopped gets what it had when it stopped; the others, what they have now.
+    """
+    out = []
+    st, ln_ = lr.state, lr.lanes
+    for ln, r in enumerate(runs):
+        stopped = ln_.status[ln] != RUNNING
+        if stopped:
+            r.state.x[:], r.state.xraw[:], r.state.mode[:], r.state.mem[:] = \
+                ln_.x[ln], ln_.xraw[ln], ln_.mode[ln], ln_.mem[ln]
+            r.work.v[:], r.work.dem[:] = ln_.v[ln], ln_.dem[ln]
+        else:
+            r.state.x[:], r.state.xraw[:], r.state.mode[:], r.state.mem[:] = \
+                st.x[:, ln], st.xraw[:, ln], st.mode[:, ln], st.mem[:, ln]
+            r.work.v[:], r.work.dem[:] = lr.work.v[:, ln], lr.work.dem[:, ln]
+        for k in range(3):
+            r.latch[k][:] = lr.latch[k][:, ln]
+        r.work.err[0] = ln_.err[ln]
+        r.work.ws[3][0] = ln_.info[ln]
+        out.append((int(ln_.status[ln]) if stopped else OK, int(ln_.n_at[ln])))
+    return out
+
+
+# =========================================================================== the kernel
+@njit(cache=True, inline="always")
+def _stop(lr, ln, status, n, t):
+    """Lane ``ln`` stops with ``status`` at step n, time t: what it has now is kept."""
+    s = lr.lanes
+    s.status[ln] = status
+    s.n_at[ln] = n
+    s.err[ln] = t
+    v, dem = lr.work.v, lr.work.dem
+    for i in range(v.shape[0]):
+        s.v[ln, i] = v[i, ln]
+    for i in range(dem.shape[0]):
+        s.dem[ln, i] = dem[i, ln]
+    x, xraw, mode, mem = lr.state.x, lr.state.xraw, lr.state.mode, lr.state.mem
+    for i in range(x.shape[0]):
+        s.x[ln, i] = x[i, ln]
+        s.xraw[ln, i] = xraw[i, ln]
+        s.mode[ln, i] = mode[i, ln]
+    for i in range(mem.shape[0]):
+        s.mem[ln, i] = mem[i, ln]
+
+
+@njit(cache=True, inline="always")
+def _sum_inputs(acc, v, gain, code, pf, q, n, la, lb):
+    """acc[l] = the interpreter's ``s = 0.0; s += gain[pf + k] * v[code[q + k]]`` for each lane l in la..lb."""
+    for ln in range(la, lb):
+        acc[ln] = 0.0
+    for k in range(n):
+        g = gain[pf + k]
+        a = code[q + k]
+        for ln in range(la, lb):
+            acc[ln] += g * v[a, ln]
+
+
+@njit(cache=True, inline="always")
+def _segment(tx, s, last, u, j):
+    """The segment k of the taps ``tx[s:last+1]`` that :func:`arrow_analog.kernel._interp` finds for u (strictly
+    inside them): the first k with ``tx[k + 1] > u``, walked to from segment j.
+
+    ``_interp`` scans up from the first tap.  On taps that do not decrease
+    (``rising``; otherwise j is s, and this is that scan) the walk ends on
+    the same k from any j: up while ``tx[k + 1] <= u``, or down while
+    ``tx[k] > u``.  Started where the card's wiper was at its last
+    evaluation, it is mostly no walk at all.
+    """
+    if j >= last:
+        j = last - 1
+    if tx[j] <= u:
+        while tx[j + 1] <= u:
+            j += 1
+    else:
+        while j > s and not tx[j] <= u:
+            j -= 1
+    return j
+
+
+@njit(cache=True, inline="always")
+def _records(lr, pc, pc1, pf, t, commit):
+    """Run the patch program ``code[pc:pc1]`` at time t for every lane: :func:`arrow_analog.kernel._run_records`,
+    each record's arithmetic done lane by lane, a loop solved one lane at a time (see the module's docstring).
+
+    A lane whose loop does not settle or is singular stops (:func:`_stop` is the step loop's: here its
+    ``status`` and ``info`` are set, and the step loop stamps it).
+    """
+    a = lr.arrays
+    code, lane_code, gain, par, tab_x, tab_y = lr.code, lr.lane_code, a.gain, lr.par, lr.tab_x, lr.tab_y
+    out_net, lt0, loop_tear = a.out, a.lt0, a.loop_tear
+    v, dem, acc, ws, wiper = lr.work.v, lr.work.dem, lr.work.acc, lr.work.ws, lr.work.wiper
+    mem = lr.state.mem
+    J, R, dy, info, piv, have = ws
+    status = lr.lanes.status
+    L = v.shape[1]
+    la0, lb0 = 0, L             # every lane
+    la, lb = la0, lb0           # the lanes the records are run for: every lane, or the lane solving a loop
+    cm = commit
+    slot = 0
+    r = 0
+    j = 0
+    jl = 0                      # the loop's row for this lane in J, piv, have: j * L + lane
+    phase = BASE
+    it = 0
+    col = 0
+    yp = 0.0
+    fresh = False
+    stale = False
+    body_pc = pc
+    body_pf = pf
+    while pc < pc1:
+        rec = pc
+        w = code[rec]
+        op = w & 255
+        n = w >> 8
+        out = code[rec + HDR_OUT]
+        p = code[rec + HDR_P0]
+        q = rec + HDR
+        pc = q + n
+        if op == SUMMER:
+            _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
+            pf += n
+            if cm:
+                b = code[rec + HDR_BLOCK]
+                for ln in range(la, lb):
+                    dem[b, ln] = -acc[ln]
+            for ln in range(la, lb):
+                v[out, ln] = _clip(-acc[ln])
+        elif op == POT:
+            a0 = code[q]
+            for ln in range(la, lb):
+                v[out, ln] = par[p + POT_FRACTION, ln] * v[a0, ln]
+        elif op == MULTIPLIER:
+            a0 = code[q]
+            a1 = code[q + 1]
+            b = code[rec + HDR_BLOCK]
+            for ln in range(la, lb):
+                e = par[p + MULTIPLIER_K, ln] * v[a0, ln] * v[a1, ln] / MU
+                if cm:
+                    dem[b, ln] = e
+                v[out, ln] = _clip(e)
+        elif op == CARD:
+            exc = code[q]
+            shaft = code[q + 1]
+            b = code[rec + HDR_BLOCK]
+            s0 = code[rec + HDR_AUX]
+            last = s0 + code[rec + HDR_AUX2] - 1
+            rising = lr.rising[b]
+            for ln in range(la, lb):
+                u = v[shaft, ln]
+                if cm:
+                    dem[b, ln] = u
+                if u < tab_x[s0]:                  # the kernel's _interp, from where the wiper last was
+                    f = tab_y[s0]
+                elif u >= tab_x[last]:
+                    f = tab_y[last]
+                else:
+                    k = _segment(tab_x, s0, last, u, wiper[b, ln] + s0 if rising else s0)
+                    wiper[b, ln] = k - s0
+                    f = tab_y[k] + (tab_y[k + 1] - tab_y[k]) * (u - tab_x[k]) / (tab_x[k + 1] - tab_x[k])
+                beta = par[p + CARD_BETA, ln]
+                if beta > 0.0:
+                    m = abs(f)
+                    f = f / (1.0 + m * (1.0 - m) / beta)
+                v[out, ln] = f * v[exc, ln]
+        elif op == SERVO:
+            _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
+            pf += n
+            b = code[rec + HDR_BLOCK]
+            for ln in range(la, lb):
+                if cm:
+                    dem[b, ln] = acc[ln]
+                v[out, ln] = _between(acc[ln], par[p + SERVO_LO, ln], par[p + SERVO_HI, ln])
+        elif op == RELAY:
+            c0 = code[q]
+            a1 = code[q + 1]
+            a2 = code[q + 2]
+            i = code[rec + HDR_BLOCK]
+            for ln in range(la, lb):
+                e1 = v[c0, ln]
+                h = par[p + RELAY_HYSTERESIS, ln]
+                if h > 0.0:
+                    on = mem[i, ln]
+                    if e1 > 0.5 * h:
+                        on = 1.0
+                    elif e1 < -0.5 * h:
+                        on = 0.0
+                    if cm:
+                        mem[i, ln] = on
+                else:
+                    on = 1.0 if e1 > 0.0 else 0.0
+                v[out, ln] = v[a2, ln] if on > 0.5 else v[a1, ln]
+        elif op == LIMITER:
+            a0 = code[q]
+            for ln in range(la, lb):
+                v[out, ln] = _between(v[a0, ln], par[p + LIMITER_LO, ln], par[p + LIMITER_HI, ln])
+        elif op == DEADZONE:
+            a0 = code[q]
+            for ln in range(la, lb):
+                e = v[a0, ln]
+                d = par[p + DEADZONE_D, ln]
+                if e > d:
+                    v[out, ln] = e - d
+                elif e < -d:
+                    v[out, ln] = e + d
+                else:
+                    v[out, ln] = 0.0
+        elif op == DIODE:
+            a0 = code[q]
+            for ln in range(la, lb):
+                e = v[a0, ln] - par[p + DIODE_BIAS, ln]
+                if par[p + DIODE_FORWARD, ln] > 0.5:
+                    v[out, ln] = e if e > 0.0 else 0.0
+                else:
+                    v[out, ln] = e if e < 0.0 else 0.0
+        elif op == RESOLVER:
+            a0 = code[q]
+            a1 = code[q + 1]
+            a2 = code[q + 2]
+            o2 = code[rec + HDR_AUX]
+            for ln in range(la, lb):
+                th = v[a2, ln] * par[p + RESOLVER_DEG_PER_VOLT, ln] * DEG
+                x = v[a0, ln]
+                y = v[a1, ln]
+                c = math.cos(th)
+                sn = math.sin(th)
+                v[out, ln] = x * c - y * sn
+                v[o2, ln] = x * sn + y * c
+        elif op == INPUT:
+            for ln in range(la, lb):
+                s0 = lane_code[ln, rec + HDR_AUX]
+                if s0 != NONE:
+                    v[out, ln] = par[p + INPUT_OFFSET, ln] + _interp(tab_x, tab_y, s0, lane_code[ln, rec + HDR_AUX2], t)
+                else:
+                    v[out, ln] = (par[p + INPUT_OFFSET, ln]
+                                  + par[p + INPUT_AMPLITUDE, ln] * math.sin(2.0 * math.pi * par[p + INPUT_FREQ_HZ, ln] * t
+                                                                            + par[p + INPUT_PHASE_DEG, ln] * DEG)
+                                  + par[p + INPUT_SINE_OFFSET, ln])
+        elif op == HIGHGAIN:                  # in a loop's body: one lane, la
+            _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
+            pf += n
+            R[slot, r] = v[out, la] / par[p + HIGHGAIN_GAIN, la] + acc[la]
+            r += 1
+        elif op == LOOP_OPEN:
+            j = code[rec + HDR_AUX]
+            body_pc = pc
+            body_pf = pf
+            la = la0                        # the first lane solves it first
+            lb = la + 1
+            jl = j * L + la
+            phase = BASE
+            it = 0
+            fresh = False
+            stale = False
+            slot = 0
+            r = 0
+            cm = False
+        elif op == LOOP_CLOSE:
+            r = 0
+            t0 = lt0[j]
+            nt = lt0[j + 1] - t0
+            again = True
+            if phase == FINAL or status[la] != RUNNING:      # settled; a stopped lane: one pass, unread
+                again = False
+            else:
+                chord = True
+                if phase == FD:
+                    for z in range(nt):
+                        J[jl, z, col] = (R[1, z] - R[0, z]) / LOOP_FD
+                    v[out_net[loop_tear[t0 + col]], la] = yp
+                    col += 1
+                    if col < nt:
+                        o = out_net[loop_tear[t0 + col]]
+                        yp = v[o, la]
+                        v[o, la] = yp + LOOP_FD
+                        chord = False
+                    else:
+                        if not _factor(J, jl, nt, piv):
+                            status[la] = LOOP_SINGULAR
+                            lr.lanes.info[la] = j
+                            again = False
+                            chord = False
+                        else:
+                            have[jl] = 1
+                            fresh = True
+                            stale = True
+                elif phase == ITER:
+                    stale = False
+                    it += 1
+                elif have[jl] == 0:
+                    phase = FD
+                    col = 0
+                    o = out_net[loop_tear[t0]]
+                    yp = v[o, la]
+                    v[o, la] = yp + LOOP_FD
+                    chord = False
+                if chord:
+                    step = _chord_step(jl, nt, ws)
+                    if step < LOOP_TOL:
+                        clipped = False
+                        for z in range(nt):
+                            b = loop_tear[t0 + z]
+                            y = v[out_net[b], la]
+                            dem[b, la] = y
+                            if abs(y) > MU:
+                                v[out_net[b], la] = _clip(y)
+                                clipped = True
+                        if clipped or stale or commit:
+                            phase = FINAL
+                        else:
+                            again = False
+                    elif it == LOOP_MAXIT:
+                        status[la] = LOOP_DIVERGED
+                        lr.lanes.info[la] = j
+                        again = False
+                    elif not fresh and (it == LOOP_CHORD or step > LOOP_STALE):
+                        phase = FD
+                        col = 0
+                        o = out_net[loop_tear[t0]]
+                        yp = v[o, la]
+                        v[o, la] = yp + LOOP_FD
+                    else:
+                        for z in range(nt):
+                            v[out_net[loop_tear[t0 + z]], la] += dy[z]
+                        phase = ITER
+            if again:
+                pc = body_pc
+                pf = body_pf
+                slot = 1 if phase == FD or phase == FINAL else 0
+                cm = commit and phase == FINAL
+            elif la + 1 < lb0:              # the next lane solves it
+                la += 1
+                lb = la + 1
+                jl = j * L + la
+                phase = BASE
+                it = 0
+                fresh = False
+                stale = False
+                slot = 0
+                pc = body_pc
+                pf = body_pf
+                cm = False
+            else:                           # every lane has: the records after it are run for every lane
+                la, lb = la0, lb0
+                cm = commit
+
+
+
+@njit(cache=True, inline="always")
+def _wsum(a, i, v, ln):
+    """The kernel's ``_wsum`` for lane ln: block i's summing inputs, in order."""
+    s = 0.0
+    for k in range(a.in0[i], a.in1[i]):
+        s += a.in_gain[k] * v[a.in_net[k], ln]
+    return s
+
+
+@njit(cache=True, inline="always")
+def _block_inputs(acc, v, a, i, L):
+    """acc[l] = block i's summing inputs in lane l, added as the kernel's ``_wsum`` adds them, every lane at once."""
+    for ln in range(L):
+        acc[ln] = 0.0
+    for k in range(a.in0[i], a.in1[i]):
+        g = a.in_gain[k]
+        net = a.in_net[k]
+        for ln in range(L):
+            acc[ln] += g * v[net, ln]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def run(lr, n0, n1, final, t0, dt, halt):
+    """Advance every lane of ``lr`` (:func:`pack`) over steps n0 .. n1 (and commit n1 too when ``final``).
+
+    :func:`arrow_analog.kernel.run`, lane by lane where a lane's path is its own
+    (mode switches, the overload latch, the recorder) and every lane at once
+    elsewhere.  A lane that stops keeps what it had (:func:`_stop`); the
+    others go on.  Returns how many lanes are still running.  Released from
+    the GIL: groups of lanes on threads run at once.
+    """
+    a = lr.arrays
+    A, B, C = lr.tableau
+    x, xraw, mode, mem, ic = lr.state
+    ev_n, ev_s, ev_mode, ev_count, ev = lr.events
+    every, rec_idx, rec_t, rec, row = lr.recorder
+    ov_first, ov_peak, ov_steps = lr.latch
+    v, dem, K, xs, acc, ws, _wiper, fresh, bad = lr.work
+    status = lr.lanes.status
+    par = lr.par
+    ns = B.shape[0]
+    nx = x.shape[0]
+    L = v.shape[1]
+    for n in range(n0, n1 + 1):
+        if n == n1 and not final:
+            break
+        t = t0 + n * dt
+        for j in range(ns):
+            commit = j == 0
+            if commit:
+                for ln in range(L):
+                    while ev[ln] < ev_count[ln] and ev_n[ln, ev[ln]] <= n:
+                        e = ev[ln]
+                        if ev_s[ln, e] < 0:
+                            for s in range(nx):
+                                mode[s, ln] = ev_mode[ln, e]
+                        else:
+                            mode[ev_s[ln, e], ln] = ev_mode[ln, e]
+                        ev[ln] += 1
+                for q in range(a.integ.shape[0]):
+                    s = a.st[a.integ[q]]
+                    for ln in range(L):
+                        if mode[s, ln] == MODE_IC:
+                            x[s, ln] = ic[s, ln]
+                            xraw[s, ln] = ic[s, ln]
+                for s in range(nx):
+                    for ln in range(L):
+                        xs[s, ln] = x[s, ln]
+            else:
+                for s in range(nx):
+                    for ln in range(L):
+                        xs[s, ln] = 0.0
+                for l_ in range(j):
+                    c = A[j, l_]
+                    if c != 0.0:
+                        for s in range(nx):
+                            for ln in range(L):
+                                xs[s, ln] += c * K[l_, s, ln]
+                for s in range(nx):
+                    for ln in range(L):
+                        xs[s, ln] = x[s, ln] + dt * xs[s, ln]
+            # -- the evaluation at (t + C[j] dt, xs) --
+            for q in range(a.integ.shape[0]):
+                i = a.integ[q]
+                o, s = a.out[i], a.st[i]
+                for ln in range(L):
+                    v[o, ln] = _clip(xs[s, ln])
+            for q in range(a.servos.shape[0]):
+                i = a.servos[q]
+                o, s, p = a.out[i], a.st[i], a.p0[i]
+                for ln in range(L):
+                    pos = xs[s, ln]
+                    if pos < par[p + SERVO_LO, ln]:
+                        pos = par[p + SERVO_LO, ln]
+                    elif pos > par[p + SERVO_HI, ln]:
+                        pos = par[p + SERVO_HI, ln]
+                    v[o, ln] = pos
+            rp = a.commit_run if commit else a.stage_run
+            _records(lr, rp[0], rp[1], rp[2], t + C[j] * dt, commit)
+            for ln in range(L):             # a loop that failed in a lane stops it here, as it stops a run
+                if (status[ln] == LOOP_DIVERGED or status[ln] == LOOP_SINGULAR) and lr.lanes.n_at[ln] == -1:
+                    info = lr.lanes.info[ln]
+                    _stop(lr, ln, status[ln], n, t)
+                    lr.lanes.info[ln] = info
+            for q in range(a.integ.shape[0]):
+                i = a.integ[q]
+                s = a.st[i]
+                ctl = a.aux[i]
+                _block_inputs(acc, v, a, i, L)
+                for ln in range(L):
+                    m = mode[s, ln]
+                    if ctl >= 0 and v[ctl, ln] > 0.0:
+                        m = a.aux2[i]
+                    if m != MODE_OP:
+                        K[j, s, ln] = 0.0
+                        continue
+                    rr = -acc[ln]
+                    if (xs[s, ln] >= MU and rr > 0.0) or (xs[s, ln] <= -MU and rr < 0.0):
+                        rr = 0.0
+                    K[j, s, ln] = rr
+            for q in range(a.servos.shape[0]):
+                i = a.servos[q]
+                s = a.st[i]
+                p = a.p0[i]
+                _block_inputs(acc, v, a, i, L)
+                for ln in range(L):
+                    wn = par[p + SERVO_WN, ln]
+                    lo = par[p + SERVO_LO, ln]
+                    hi = par[p + SERVO_HI, ln]
+                    cmd = _between(acc[ln], lo, hi)
+                    rate = xs[s + 1, ln]
+                    lim = par[p + SERVO_RATE, ln]
+                    if lim > 0.0:
+                        if rate > lim:
+                            rate = lim
+                        elif rate < -lim:
+                            rate = -lim
+                    if (xs[s, ln] >= hi and rate > 0.0) or (xs[s, ln] <= lo and rate < 0.0):
+                        rate = 0.0
+                    K[j, s, ln] = rate
+                    K[j, s + 1, ln] = wn * wn * (cmd - xs[s, ln]) - 2.0 * par[p + SERVO_ZETA, ln] * wn * xs[s + 1, ln]
+            if not commit:
+                continue
+            # -- the commit's overload latch and recording: in each lane, the kernel's, in its order --
+            for q in range(a.integ.shape[0]):
+                i = a.integ[q]
+                s = a.st[i]
+                ctl = a.aux[i]
+                for ln in range(L):
+                    d = abs(xraw[s, ln])
+                    if d <= MU and mode[s, ln] == MODE_OP and abs(x[s, ln]) >= MU:
+                        rr = -_wsum(a, i, v, ln)
+                        if (x[s, ln] >= MU and rr > 0.0) or (x[s, ln] <= -MU and rr < 0.0):
+                            d = HELD_DEMAND
+                    dem[i, ln] = d
+                    if ctl >= 0 and a.aux2[i] == MODE_IC and v[ctl, ln] > 0.0:
+                        x[s, ln] = ic[s, ln]
+            for q in range(a.servos.shape[0]):
+                i = a.servos[q]
+                _block_inputs(acc, v, a, i, L)
+                for ln in range(L):
+                    dem[i, ln] = acc[ln]
+            for ln in range(L):
+                fresh[ln] = False
+                bad[ln] = -1 if status[ln] == RUNNING else -2      # -2: a stopped lane, not latched
+            for q in range(a.watch.shape[0]):
+                i = a.watch[q]
+                w = a.watch_kind[q]
+                first_tap = 0.0
+                last_tap = 0.0
+                if w == WATCH_TAPS:
+                    k = a.aux[i]
+                    first_tap = a.tab_x[k]
+                    last_tap = a.tab_x[k + a.aux2[i] - 1]
+                for ln in range(L):
+                    if bad[ln] != -1:
+                        continue
+                    dq = dem[i, ln]
+                    d = abs(dq)
+                    if w == WATCH_TAPS:
+                        over = dq < first_tap or dq > last_tap
+                    else:
+                        over = d > MU
+                    if over:
+                        if d == math.inf:
+                            bad[ln] = i
+                            continue
+                        if ov_first[q, ln] < 0.0:
+                            ov_first[q, ln] = t
+                            fresh[ln] = True
+                        if w == WATCH_INTEGRATOR and d < HELD_BAND:
+                            d = MU
+                        if d > ov_peak[q, ln]:
+                            ov_peak[q, ln] = d
+                        ov_steps[q, ln] += 1
+                    elif d != d:
+                        bad[ln] = i
+            for ln in range(L):
+                if bad[ln] == -2:
+                    continue
+                if bad[ln] >= 0:
+                    _stop(lr, ln, NONFINITE, n, t)
+                    lr.lanes.info[ln] = bad[ln]
+                    continue
+                if n % every == 0:
+                    wr = row[ln]
+                    if wr < rec_t.shape[1]:
+                        rec_t[ln, wr] = t
+                        for k in range(rec_idx.shape[0]):
+                            rec[ln, wr, k] = v[rec_idx[k], ln]
+                        row[ln] = wr + 1
+                if halt and fresh[ln]:
+                    _stop(lr, ln, HALTED, n, t)
+            if n == n1:
+                break
+        if n == n1:
+            break
+        for s in range(nx):
+            for ln in range(L):
+                xs[s, ln] = 0.0
+        for j in range(ns):
+            c = B[j]
+            if c != 0.0:
+                for s in range(nx):
+                    for ln in range(L):
+                        xs[s, ln] += c * K[j, s, ln]
+        for s in range(nx):
+            for ln in range(L):
+                x[s, ln] = x[s, ln] + dt * xs[s, ln]
+        for q in range(a.integ.shape[0]):
+            s = a.st[a.integ[q]]
+            for ln in range(L):
+                xraw[s, ln] = x[s, ln]
+                if x[s, ln] > MU:
+                    x[s, ln] = MU
+                elif x[s, ln] < -MU:
+                    x[s, ln] = -MU
+    live = 0
+    for ln in range(L):
+        if status[ln] == RUNNING:
+            live += 1
+    return live
