@@ -18,12 +18,21 @@ compiled with fastmath), so a lane's recording, overloads and status are the
 single run's to the bit (``tests/test_lanes.py``).  Where the lanes would
 take different paths, each goes its own way:
 
-* a high-gain loop is solved lane by lane: its body's records run for one
-  lane at a time, again and again, until the loop's LOOP_CLOSE settles it for
-  that lane, then for the next (each lane has its own Jacobians);
-* a card's wiper and an input's table are looked up per lane, each lane's
-  input tables its own (they follow the program's card tables in
-  ``tab_x``/``tab_y``, and each lane's input records point at its own);
+* a high-gain loop is solved in every lane at once, each lane in its own
+  phase (its own Jacobians, chord steps, perturbations and count of
+  iterations, :func:`_close`): the body's records run for every lane while
+  any lane still needs a pass.  A lane that has settled is run again on its
+  settled tears, which gives it the same nets (the records are functions of
+  their inputs; a relay's memory is written only in a pass that commits in
+  its lane, and writing it again is writing the same value); the demands a
+  pass writes are overwritten by the lane's final pass, which at a commit
+  every lane makes;
+* a card's segment is found per lane: once for all the cards with the same
+  taps on one shaft, and only when the wiper has moved, from where it was
+  (:func:`_segment`, which ends where the kernel's scan from the first tap
+  ends); an input's table is looked up per lane, each lane's tables its own
+  (they follow the program's card tables in ``tab_x``/``tab_y``, and each
+  lane's input records point at its own);
 * mode switches, IC resets, relay memories, the overload latch and the
   recorder are per lane;
 * a lane that stops -- a loop that does not settle, a NaN or infinity, the
@@ -54,8 +63,8 @@ from .elements import (CARD, CARD_BETA, DEADZONE, DEADZONE_D, DIODE, DIODE_BIAS,
                        RESOLVER_DEG_PER_VOLT, SERVO, SERVO_HI, SERVO_LO, SERVO_RATE, SERVO_WN, SERVO_ZETA, SUMMER,
                        WATCH_INTEGRATOR, WATCH_TAPS)
 from .kernel import (BASE, DEG, FD, FINAL, HELD_BAND, HELD_DEMAND, ITER, LOOP_CHORD, LOOP_DIVERGED, LOOP_FD,
-                     LOOP_SINGULAR, LOOP_STALE, MU, NONFINITE, HALTED, OK, _between, _chord_step, _clip, _factor,
-                     _interp)
+                     LOOP_SINGULAR, LOOP_STALE, MU, NONFINITE, HALTED, OK, _between, _clip, _factor, _interp,
+                     _lu_solve)
 from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
 
 #: a lane that is still running (its ``status``); any other value is the kernel status it stopped with
@@ -70,17 +79,23 @@ LaneRecorder = namedtuple("LaneRecorder", ["every", "nets", "t", "data", "row"])
 #: per watched block and lane: the overload latch (``first[q, lane]`` ...)
 LaneLatch = namedtuple("LaneLatch", ["first", "peak", "steps"])
 #: scratch: nets, demands, stage derivatives, stage state, a summing input's sum per lane, a loop's workspace
-#: (J, R, dy, info, piv, have with the loops' rows lane by lane: row j * lanes + lane), each card's last segment
-#: per lane (where its search starts), and per lane at a commit: a first overload, the block that went NaN
-#: or infinite (-1: none)
-LaneWork = namedtuple("LaneWork", ["v", "dem", "K", "xs", "acc", "ws", "wiper", "fresh", "bad"])
+#: (J, R, dy, info, piv, have, the loops' rows lane by lane: row j * lanes + lane; R is :data:`Loops`'); per shaft (a group of
+#: cards with the same taps on one shaft) and lane, where the wiper was last found and on which segment; and
+#: per lane at a commit: a first overload, the block that went NaN or infinite (-1: none)
+LaneWork = namedtuple("LaneWork", ["v", "dem", "K", "xs", "acc", "ws", "wiper_at", "wiper_seg", "fresh", "bad"])
 #: per lane: ``status`` (RUNNING, or how it stopped), the step it stopped at, the time, the loop or block that
 #: failed (``info``), and what it had when it stopped: nets, demands, state, relay memories
 Lanes = namedtuple("Lanes", ["status", "n_at", "err", "info", "v", "dem", "x", "xraw", "mode", "mem"])
 #: everything :func:`run` reads and writes, made by :func:`pack`
-#: (``rising[block]``: a card whose taps do not decrease, so that its search may start where its wiper was)
-LaneRun = namedtuple("LaneRun", ["arrays", "tableau", "par", "code", "lane_code", "tab_x", "tab_y", "rising",
-                                 "state", "events", "recorder", "latch", "work", "lanes"])
+#: (``shaft[block]``: a card's group, the cards with the same taps on its shaft; ``rising[group]``: its taps do not
+#: decrease, so that a search may start where the wiper was)
+LaneRun = namedtuple("LaneRun", ["arrays", "tableau", "par", "code", "lane_code", "tab_x", "tab_y", "shaft", "rising",
+                                 "state", "events", "recorder", "latch", "work", "loops", "lanes"])
+#: per lane, the state of the loop being solved (every lane solves it at once, each in its own phase): the
+#: interpreter's phase, iterations, Jacobian column, perturbed tear's value, fresh and stale flags, and R row
+#: of the pass; whether it is still solving; whether its pass commits (relay memories are then written);
+#: and its pass's residuals ``R[lane, row, tear]``
+Loops = namedtuple("Loops", ["phase", "it", "col", "yp", "fresh", "stale", "slot", "solving", "settles", "R"])
 
 
 def pack(runs, n_common: int) -> LaneRun:
@@ -125,9 +140,10 @@ def pack(runs, n_common: int) -> LaneRun:
     ws = (np.zeros((nloop * L, nt, nt)), np.zeros_like(R), np.zeros_like(dy), np.zeros(1, dtype=np.int64),
           np.zeros((nloop * L, nt), dtype=np.int64), np.zeros(nloop * L, dtype=np.int64))
     nx, n_nets, n_blocks = r0.state.x.shape[0], w0.v.shape[0], w0.dem.shape[0]
+    shaft, rising = _shafts(a0)
     return LaneRun(
         arrays=a0, tableau=r0.tableau, par=col(lambda r: r.arrays.par), code=lane_code[0].copy(), lane_code=lane_code,
-        tab_x=np.concatenate(tx), tab_y=np.concatenate(ty), rising=_rising(a0),
+        tab_x=np.concatenate(tx), tab_y=np.concatenate(ty), shaft=shaft, rising=rising,
         state=LaneState(*(col(lambda r, k=k: r.state[k]) for k in range(5))),
         events=LaneEvents(ev_n, ev_s, ev_m, np.array([e.n.shape[0] for e in ev], dtype=np.int64),
                           np.array([e.next[0] for e in ev], dtype=np.int64)),
@@ -135,8 +151,13 @@ def pack(runs, n_common: int) -> LaneRun:
                               np.zeros(L, dtype=np.int64)),
         latch=LaneLatch(*(col(lambda r, k=k: r.latch[k]) for k in range(3))),
         work=LaneWork(col(lambda r: r.work.v), col(lambda r: r.work.dem), col(lambda r: r.work.K),
-                      col(lambda r: r.work.xs), np.zeros(L), ws, np.zeros((n_blocks, L), dtype=np.int64),
+                      col(lambda r: r.work.xs), np.zeros(L), ws, np.full((rising.shape[0], L), np.nan),
+                      np.zeros((rising.shape[0], L), dtype=np.int64),
                       np.zeros(L, dtype=np.bool_), np.full(L, -1, dtype=np.int64)),
+        loops=Loops(np.zeros(L, dtype=np.int64), np.zeros(L, dtype=np.int64), np.zeros(L, dtype=np.int64),
+                    np.zeros(L), np.zeros(L, dtype=np.bool_), np.zeros(L, dtype=np.bool_),
+                    np.zeros(L, dtype=np.int64), np.zeros(L, dtype=np.bool_), np.ones(L, dtype=np.bool_),
+                    np.zeros((L, 2, nt))),
         lanes=Lanes(np.full(L, RUNNING, dtype=np.int64), np.full(L, -1, dtype=np.int64), np.zeros(L),
                     np.zeros(L, dtype=np.int64), np.zeros((L, n_nets)), np.zeros((L, n_blocks)),
                     np.zeros((L, nx)), np.zeros((L, nx)), np.zeros((L, nx), dtype=np.int64),
@@ -144,13 +165,33 @@ def pack(runs, n_common: int) -> LaneRun:
     )
 
 
-def _rising(a) -> np.ndarray:
-    """Per block: a card whose taps do not decrease."""
-    out = np.zeros(a.op.shape[0], dtype=np.bool_)
-    for i in np.nonzero(a.op == CARD)[0]:
+def _shafts(a) -> tuple:
+    """The cards' groups: ``(group of each block (-1: not a card), whether each group's taps do not decrease)``.
+
+    Cards on one shaft with the same taps find the same segment for the same
+    wiper position (the search reads only the taps and the shaft's volts), so
+    a group finds it once for all of them.
+    """
+    groups, rising = {}, []
+    shaft = np.full(a.op.shape[0], -1, dtype=np.int64)
+    where = {}
+    for run in (a.commit_run, a.stage_run):            # each card's shaft net, from its record
+        pc, pc1 = int(run[0]), int(run[1])
+        while pc < pc1:
+            w = int(a.code[pc])
+            op, n = w & 255, w >> 8
+            if op == CARD:
+                where[int(a.code[pc + HDR_BLOCK])] = int(a.code[pc + HDR + 1])
+            pc += HDR + n
+    for i, net in sorted(where.items()):
         k, n = int(a.aux[i]), int(a.aux2[i])
-        out[i] = bool(np.all(np.diff(a.tab_x[k:k + n]) >= 0.0))
-    return out
+        taps = a.tab_x[k:k + n]
+        key = (net, taps.tobytes())
+        if key not in groups:
+            groups[key] = len(groups)
+            rising.append(bool(np.all(np.diff(taps) >= 0.0)))
+        shaft[i] = groups[key]
+    return shaft, np.array(rising or [True], dtype=np.bool_)
 
 
 def _aux_words(a) -> np.ndarray:
@@ -263,32 +304,25 @@ def _segment(tx, s, last, u, j):
 @njit(cache=True, inline="always")
 def _records(lr, pc, pc1, pf, t, commit):
     """Run the patch program ``code[pc:pc1]`` at time t for every lane: :func:`arrow_analog.kernel._run_records`,
-    each record's arithmetic done lane by lane, a loop solved one lane at a time (see the module's docstring).
+    each record's arithmetic done for every lane in a row, a loop solved in every lane at once (see the module's
+    docstring).
 
-    A lane whose loop does not settle or is singular stops (:func:`_stop` is the step loop's: here its
-    ``status`` and ``info`` are set, and the step loop stamps it).
+    A lane whose loop does not settle or is singular stops (here its ``status`` and ``info`` are set; the step
+    loop stamps it with :func:`_stop`).
     """
     a = lr.arrays
     code, lane_code, gain, par, tab_x, tab_y = lr.code, lr.lane_code, a.gain, lr.par, lr.tab_x, lr.tab_y
-    out_net, lt0, loop_tear = a.out, a.lt0, a.loop_tear
-    v, dem, acc, ws, wiper = lr.work.v, lr.work.dem, lr.work.acc, lr.work.ws, lr.work.wiper
+    lt0 = a.lt0
+    v, dem, acc = lr.work.v, lr.work.dem, lr.work.acc
+    wiper_at, wiper_seg = lr.work.wiper_at, lr.work.wiper_seg
     mem = lr.state.mem
-    J, R, dy, info, piv, have = ws
     status = lr.lanes.status
+    phase, it, _col, _yp, fresh, stale, slot, solving, settles, R = lr.loops
     L = v.shape[1]
-    la0, lb0 = 0, L             # every lane
-    la, lb = la0, lb0           # the lanes the records are run for: every lane, or the lane solving a loop
+    la, lb = 0, L               # the lanes the records are run for: every lane
     cm = commit
-    slot = 0
-    r = 0
+    r = 0                       # the loop being solved (every lane solves it at once, each in its own phase)
     j = 0
-    jl = 0                      # the loop's row for this lane in J, piv, have: j * L + lane
-    phase = BASE
-    it = 0
-    col = 0
-    yp = 0.0
-    fresh = False
-    stale = False
     body_pc = pc
     body_pf = pf
     while pc < pc1:
@@ -328,18 +362,21 @@ def _records(lr, pc, pc1, pf, t, commit):
             b = code[rec + HDR_BLOCK]
             s0 = code[rec + HDR_AUX]
             last = s0 + code[rec + HDR_AUX2] - 1
-            rising = lr.rising[b]
+            g = lr.shaft[b]
+            rising = lr.rising[g]
             for ln in range(la, lb):
                 u = v[shaft, ln]
                 if cm:
                     dem[b, ln] = u
-                if u < tab_x[s0]:                  # the kernel's _interp, from where the wiper last was
-                    f = tab_y[s0]
+                if u < tab_x[s0]:                  # the kernel's _interp: the segment the group's wiper is on,
+                    f = tab_y[s0]                  # found (from the last) when the wiper has moved
                 elif u >= tab_x[last]:
                     f = tab_y[last]
                 else:
-                    k = _segment(tab_x, s0, last, u, wiper[b, ln] + s0 if rising else s0)
-                    wiper[b, ln] = k - s0
+                    if u != wiper_at[g, ln]:
+                        wiper_seg[g, ln] = _segment(tab_x, s0, last, u, wiper_seg[g, ln] + s0 if rising else s0) - s0
+                        wiper_at[g, ln] = u
+                    k = s0 + wiper_seg[g, ln]
                     f = tab_y[k] + (tab_y[k + 1] - tab_y[k]) * (u - tab_x[k]) / (tab_x[k + 1] - tab_x[k])
                 beta = par[p + CARD_BETA, ln]
                 if beta > 0.0:
@@ -368,7 +405,7 @@ def _records(lr, pc, pc1, pf, t, commit):
                         on = 1.0
                     elif e1 < -0.5 * h:
                         on = 0.0
-                    if cm:
+                    if cm and settles[ln]:
                         mem[i, ln] = on
                 else:
                     on = 1.0 if e1 > 0.0 else 0.0
@@ -419,114 +456,125 @@ def _records(lr, pc, pc1, pf, t, commit):
                                   + par[p + INPUT_AMPLITUDE, ln] * math.sin(2.0 * math.pi * par[p + INPUT_FREQ_HZ, ln] * t
                                                                             + par[p + INPUT_PHASE_DEG, ln] * DEG)
                                   + par[p + INPUT_SINE_OFFSET, ln])
-        elif op == HIGHGAIN:                  # in a loop's body: one lane, la
+        elif op == HIGHGAIN:                  # in a loop's body: its residual, in each lane's row of R
             _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
             pf += n
-            R[slot, r] = v[out, la] / par[p + HIGHGAIN_GAIN, la] + acc[la]
+            for ln in range(la, lb):
+                R[ln, slot[ln], r] = v[out, ln] / par[p + HIGHGAIN_GAIN, ln] + acc[ln]
             r += 1
         elif op == LOOP_OPEN:
             j = code[rec + HDR_AUX]
             body_pc = pc
             body_pf = pf
-            la = la0                        # the first lane solves it first
-            lb = la + 1
-            jl = j * L + la
-            phase = BASE
-            it = 0
-            fresh = False
-            stale = False
-            slot = 0
+            for ln in range(la, lb):
+                phase[ln] = BASE
+                it[ln] = 0
+                fresh[ln] = False
+                stale[ln] = False
+                slot[ln] = 0
+                solving[ln] = status[ln] == RUNNING
+                settles[ln] = False
             r = 0
-            cm = False
+            cm = commit
         elif op == LOOP_CLOSE:
             r = 0
             t0 = lt0[j]
             nt = lt0[j + 1] - t0
-            again = True
-            if phase == FINAL or status[la] != RUNNING:      # settled; a stopped lane: one pass, unread
-                again = False
-            else:
-                chord = True
-                if phase == FD:
-                    for z in range(nt):
-                        J[jl, z, col] = (R[1, z] - R[0, z]) / LOOP_FD
-                    v[out_net[loop_tear[t0 + col]], la] = yp
-                    col += 1
-                    if col < nt:
-                        o = out_net[loop_tear[t0 + col]]
-                        yp = v[o, la]
-                        v[o, la] = yp + LOOP_FD
-                        chord = False
-                    else:
-                        if not _factor(J, jl, nt, piv):
-                            status[la] = LOOP_SINGULAR
-                            lr.lanes.info[la] = j
-                            again = False
-                            chord = False
-                        else:
-                            have[jl] = 1
-                            fresh = True
-                            stale = True
-                elif phase == ITER:
-                    stale = False
-                    it += 1
-                elif have[jl] == 0:
-                    phase = FD
-                    col = 0
-                    o = out_net[loop_tear[t0]]
-                    yp = v[o, la]
-                    v[o, la] = yp + LOOP_FD
-                    chord = False
-                if chord:
-                    step = _chord_step(jl, nt, ws)
-                    if step < LOOP_TOL:
-                        clipped = False
-                        for z in range(nt):
-                            b = loop_tear[t0 + z]
-                            y = v[out_net[b], la]
-                            dem[b, la] = y
-                            if abs(y) > MU:
-                                v[out_net[b], la] = _clip(y)
-                                clipped = True
-                        if clipped or stale or commit:
-                            phase = FINAL
-                        else:
-                            again = False
-                    elif it == LOOP_MAXIT:
-                        status[la] = LOOP_DIVERGED
-                        lr.lanes.info[la] = j
-                        again = False
-                    elif not fresh and (it == LOOP_CHORD or step > LOOP_STALE):
-                        phase = FD
-                        col = 0
-                        o = out_net[loop_tear[t0]]
-                        yp = v[o, la]
-                        v[o, la] = yp + LOOP_FD
-                    else:
-                        for z in range(nt):
-                            v[out_net[loop_tear[t0 + z]], la] += dy[z]
-                        phase = ITER
+            again = False
+            for ln in range(la, lb):
+                if not solving[ln]:
+                    continue
+                if _close(lr, ln, j, j * L + ln, t0, nt, commit):
+                    again = True
+                    slot[ln] = 1 if phase[ln] == FD or phase[ln] == FINAL else 0
+                    settles[ln] = commit and phase[ln] == FINAL
+                else:
+                    solving[ln] = False
+                    settles[ln] = False
             if again:
                 pc = body_pc
                 pf = body_pf
-                slot = 1 if phase == FD or phase == FINAL else 0
-                cm = commit and phase == FINAL
-            elif la + 1 < lb0:              # the next lane solves it
-                la += 1
-                lb = la + 1
-                jl = j * L + la
-                phase = BASE
-                it = 0
-                fresh = False
-                stale = False
-                slot = 0
-                pc = body_pc
-                pf = body_pf
-                cm = False
-            else:                           # every lane has: the records after it are run for every lane
-                la, lb = la0, lb0
-                cm = commit
+            else:
+                for ln in range(la, lb):
+                    settles[ln] = True
 
+
+@njit(cache=True, inline="always")
+def _close(lr, ln, j, jl, t0, nt, commit):
+    """LOOP_CLOSE of :func:`arrow_analog.kernel._run_records` for loop j in lane ln (its Jacobian in row jl):
+    whether the lane's body is to be run again.  A lane whose loop is singular or does not settle stops."""
+    phase, it, col, yp, fresh, stale, _slot, _solving, _settles, R = lr.loops
+    v, dem = lr.work.v, lr.work.dem
+    J, _R, dy, _info, piv, have = lr.work.ws
+    out_net, loop_tear = lr.arrays.out, lr.arrays.loop_tear
+    if phase[ln] == FINAL:
+        return False
+    chord = True
+    if phase[ln] == FD:
+        c = col[ln]
+        for z in range(nt):
+            J[jl, z, c] = (R[ln, 1, z] - R[ln, 0, z]) / LOOP_FD
+        v[out_net[loop_tear[t0 + c]], ln] = yp[ln]
+        col[ln] = c + 1
+        if c + 1 < nt:
+            o = out_net[loop_tear[t0 + c + 1]]
+            yp[ln] = v[o, ln]
+            v[o, ln] = yp[ln] + LOOP_FD
+            chord = False
+        else:
+            if not _factor(J, jl, nt, piv):
+                lr.lanes.status[ln] = LOOP_SINGULAR
+                lr.lanes.info[ln] = j
+                return False
+            have[jl] = 1
+            fresh[ln] = True
+            stale[ln] = True
+    elif phase[ln] == ITER:
+        stale[ln] = False
+        it[ln] += 1
+    elif have[jl] == 0:
+        phase[ln] = FD
+        col[ln] = 0
+        o = out_net[loop_tear[t0]]
+        yp[ln] = v[o, ln]
+        v[o, ln] = yp[ln] + LOOP_FD
+        chord = False
+    if chord:
+        for z in range(nt):                 # the kernel's _chord_step: dy = -J^-1 R[0]
+            dy[z] = -R[ln, 0, z]
+        _lu_solve(J, jl, nt, piv, dy)
+        step = 0.0
+        for z in range(nt):
+            if abs(dy[z]) > step:
+                step = abs(dy[z])
+        if step < LOOP_TOL:
+            clipped = False
+            for z in range(nt):
+                b = loop_tear[t0 + z]
+                y = v[out_net[b], ln]
+                dem[b, ln] = y
+                if abs(y) > MU:
+                    v[out_net[b], ln] = _clip(y)
+                    clipped = True
+            if clipped or stale[ln] or commit:
+                phase[ln] = FINAL
+            else:
+                return False
+        elif it[ln] == LOOP_MAXIT:
+            lr.lanes.status[ln] = LOOP_DIVERGED
+            lr.lanes.info[ln] = j
+            return False
+        elif not fresh[ln] and (it[ln] == LOOP_CHORD or step > LOOP_STALE):
+            phase[ln] = FD
+            col[ln] = 0
+            o = out_net[loop_tear[t0]]
+            yp[ln] = v[o, ln]
+            v[o, ln] = yp[ln] + LOOP_FD
+        else:
+            for z in range(nt):
+                v[out_net[loop_tear[t0 + z]], ln] += dy[z]
+            phase[ln] = ITER
+    return True
 
 
 @njit(cache=True, inline="always")
@@ -566,7 +614,7 @@ def run(lr, n0, n1, final, t0, dt, halt):
     ev_n, ev_s, ev_mode, ev_count, ev = lr.events
     every, rec_idx, rec_t, rec, row = lr.recorder
     ov_first, ov_peak, ov_steps = lr.latch
-    v, dem, K, xs, acc, ws, _wiper, fresh, bad = lr.work
+    v, dem, K, xs, acc, ws, _at, _seg, fresh, bad = lr.work
     status = lr.lanes.status
     par = lr.par
     ns = B.shape[0]
