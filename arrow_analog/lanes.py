@@ -20,7 +20,7 @@ take different paths, each goes its own way:
 
 * a high-gain loop is solved in every lane at once, each lane in its own
   phase (its own Jacobians, chord steps, perturbations and count of
-  iterations, :func:`_close`): the body's records run for every lane while
+  iterations): the body's records run for every lane while
   any lane still needs a pass.  A lane that has settled is run again on its
   settled tears, which gives it the same nets (the records are functions of
   their inputs; a relay's memory is written only in a pass that commits in
@@ -28,9 +28,9 @@ take different paths, each goes its own way:
   pass writes are overwritten by the lane's final pass, which at a commit
   every lane makes;
 * a card's segment is found per lane: once for all the cards with the same
-  taps on one shaft, and only when the wiper has moved, from where it was
-  (:func:`_segment`, which ends where the kernel's scan from the first tap
-  ends); an input's table is looked up per lane, each lane's tables its own
+  taps on one shaft, and only when the wiper has moved, walked to from where
+  it was (on taps that do not decrease, the walk ends where the kernel's
+  scan from the first tap ends, from any start); an input's table is looked up per lane, each lane's tables its own
   (they follow the program's card tables in ``tab_x``/``tab_y``, and each
   lane's input records point at its own);
 * mode switches, IC resets, relay memories, the overload latch and the
@@ -47,6 +47,12 @@ prepared run (whose tape takes them as a single run's would), and
 :func:`unpack` puts back each lane's state, latch and work space, so that the
 machine reads each lane's result from its prepared run exactly as it reads a
 single run's.
+
+The kernel's small helpers that read arrays (``_interp``, ``_wsum``, the
+chord step's ``_lu_solve``) are written out where the lanes use them: numba
+counts a reference on every array passed to a call, inlined or not, each
+time, and here they would be called once a lane.  Their float operations
+are the kernel's, in its order.
 """
 from __future__ import annotations
 
@@ -63,8 +69,7 @@ from .elements import (CARD, CARD_BETA, DEADZONE, DEADZONE_D, DIODE, DIODE_BIAS,
                        RESOLVER_DEG_PER_VOLT, SERVO, SERVO_HI, SERVO_LO, SERVO_RATE, SERVO_WN, SERVO_ZETA, SUMMER,
                        WATCH_INTEGRATOR, WATCH_TAPS)
 from .kernel import (BASE, DEG, FD, FINAL, HELD_BAND, HELD_DEMAND, ITER, LOOP_CHORD, LOOP_DIVERGED, LOOP_FD,
-                     LOOP_SINGULAR, LOOP_STALE, MU, NONFINITE, HALTED, OK, _between, _clip, _factor, _interp,
-                     _lu_solve)
+                     LOOP_SINGULAR, LOOP_STALE, MU, NONFINITE, HALTED, OK, _between, _clip, _factor)
 from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
 
 #: a lane that is still running (its ``status``); any other value is the kernel status it stopped with
@@ -268,40 +273,6 @@ def _stop(lr, ln, status, n, t):
 
 
 @njit(cache=True, inline="always")
-def _sum_inputs(acc, v, gain, code, pf, q, n, la, lb):
-    """acc[l] = the interpreter's ``s = 0.0; s += gain[pf + k] * v[code[q + k]]`` for each lane l in la..lb."""
-    for ln in range(la, lb):
-        acc[ln] = 0.0
-    for k in range(n):
-        g = gain[pf + k]
-        a = code[q + k]
-        for ln in range(la, lb):
-            acc[ln] += g * v[a, ln]
-
-
-@njit(cache=True, inline="always")
-def _segment(tx, s, last, u, j):
-    """The segment k of the taps ``tx[s:last+1]`` that :func:`arrow_analog.kernel._interp` finds for u (strictly
-    inside them): the first k with ``tx[k + 1] > u``, walked to from segment j.
-
-    ``_interp`` scans up from the first tap.  On taps that do not decrease
-    (``rising``; otherwise j is s, and this is that scan) the walk ends on
-    the same k from any j: up while ``tx[k + 1] <= u``, or down while
-    ``tx[k] > u``.  Started where the card's wiper was at its last
-    evaluation, it is mostly no walk at all.
-    """
-    if j >= last:
-        j = last - 1
-    if tx[j] <= u:
-        while tx[j + 1] <= u:
-            j += 1
-    else:
-        while j > s and not tx[j] <= u:
-            j -= 1
-    return j
-
-
-@njit(cache=True, inline="always")
 def _records(lr, pc, pc1, pf, t, commit):
     """Run the patch program ``code[pc:pc1]`` at time t for every lane: :func:`arrow_analog.kernel._run_records`,
     each record's arithmetic done for every lane in a row, a loop solved in every lane at once (see the module's
@@ -317,7 +288,9 @@ def _records(lr, pc, pc1, pf, t, commit):
     wiper_at, wiper_seg = lr.work.wiper_at, lr.work.wiper_seg
     mem = lr.state.mem
     status = lr.lanes.status
-    phase, it, _col, _yp, fresh, stale, slot, solving, settles, R = lr.loops
+    phase, it, col, yp, fresh, stale, slot, solving, settles, R = lr.loops
+    J, _R, dy, _info, piv, have = lr.work.ws
+    out_net, loop_tear, info = a.out, a.loop_tear, lr.lanes.info
     L = v.shape[1]
     la, lb = 0, L               # the lanes the records are run for: every lane
     cm = commit
@@ -334,9 +307,16 @@ def _records(lr, pc, pc1, pf, t, commit):
         p = code[rec + HDR_P0]
         q = rec + HDR
         pc = q + n
-        if op == SUMMER:
-            _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
+        if op == SUMMER or op == SERVO or op == HIGHGAIN:   # its summing inputs, added in order, every lane at once
+            for ln in range(la, lb):
+                acc[ln] = 0.0
+            for k in range(n):
+                g = gain[pf + k]
+                a0 = code[q + k]
+                for ln in range(la, lb):
+                    acc[ln] += g * v[a0, ln]
             pf += n
+        if op == SUMMER:
             if cm:
                 b = code[rec + HDR_BLOCK]
                 for ln in range(la, lb):
@@ -373,8 +353,17 @@ def _records(lr, pc, pc1, pf, t, commit):
                 elif u >= tab_x[last]:
                     f = tab_y[last]
                 else:
-                    if u != wiper_at[g, ln]:
-                        wiper_seg[g, ln] = _segment(tab_x, s0, last, u, wiper_seg[g, ln] + s0 if rising else s0) - s0
+                    if u != wiper_at[g, ln]:      # the wiper has moved: the first k with tab_x[k + 1] > u,
+                        k = s0 + wiper_seg[g, ln] if rising else s0         # walked to from where it was
+                        if k >= last:
+                            k = last - 1
+                        if tab_x[k] <= u:
+                            while tab_x[k + 1] <= u:
+                                k += 1
+                        else:
+                            while k > s0 and not tab_x[k] <= u:
+                                k -= 1
+                        wiper_seg[g, ln] = k - s0
                         wiper_at[g, ln] = u
                     k = s0 + wiper_seg[g, ln]
                     f = tab_y[k] + (tab_y[k + 1] - tab_y[k]) * (u - tab_x[k]) / (tab_x[k + 1] - tab_x[k])
@@ -384,8 +373,6 @@ def _records(lr, pc, pc1, pf, t, commit):
                     f = f / (1.0 + m * (1.0 - m) / beta)
                 v[out, ln] = f * v[exc, ln]
         elif op == SERVO:
-            _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
-            pf += n
             b = code[rec + HDR_BLOCK]
             for ln in range(la, lb):
                 if cm:
@@ -449,16 +436,24 @@ def _records(lr, pc, pc1, pf, t, commit):
         elif op == INPUT:
             for ln in range(la, lb):
                 s0 = lane_code[ln, rec + HDR_AUX]
-                if s0 != NONE:
-                    v[out, ln] = par[p + INPUT_OFFSET, ln] + _interp(tab_x, tab_y, s0, lane_code[ln, rec + HDR_AUX2], t)
+                if s0 != NONE:                     # the kernel's _interp over the lane's own table, at t
+                    last = s0 + lane_code[ln, rec + HDR_AUX2] - 1
+                    if t < tab_x[s0]:
+                        y = tab_y[s0]
+                    elif t >= tab_x[last]:
+                        y = tab_y[last]
+                    else:
+                        k = s0
+                        while tab_x[k + 1] <= t:
+                            k += 1
+                        y = tab_y[k] + (tab_y[k + 1] - tab_y[k]) * (t - tab_x[k]) / (tab_x[k + 1] - tab_x[k])
+                    v[out, ln] = par[p + INPUT_OFFSET, ln] + y
                 else:
                     v[out, ln] = (par[p + INPUT_OFFSET, ln]
                                   + par[p + INPUT_AMPLITUDE, ln] * math.sin(2.0 * math.pi * par[p + INPUT_FREQ_HZ, ln] * t
                                                                             + par[p + INPUT_PHASE_DEG, ln] * DEG)
                                   + par[p + INPUT_SINE_OFFSET, ln])
         elif op == HIGHGAIN:                  # in a loop's body: its residual, in each lane's row of R
-            _sum_inputs(acc, v, gain, code, pf, q, n, la, lb)
-            pf += n
             for ln in range(la, lb):
                 R[ln, slot[ln], r] = v[out, ln] / par[p + HIGHGAIN_GAIN, ln] + acc[ln]
             r += 1
@@ -484,7 +479,92 @@ def _records(lr, pc, pc1, pf, t, commit):
             for ln in range(la, lb):
                 if not solving[ln]:
                     continue
-                if _close(lr, ln, j, j * L + ln, t0, nt, commit):
+                # -- the interpreter's LOOP_CLOSE in lane ln, its Jacobian in row jl: is its body run again?
+                jl = j * L + ln
+                more = True
+                chord = True
+                if phase[ln] == FINAL:
+                    more = False
+                    chord = False
+                elif phase[ln] == FD:            # column c of the Jacobian
+                    c = col[ln]
+                    for z in range(nt):
+                        J[jl, z, c] = (R[ln, 1, z] - R[ln, 0, z]) / LOOP_FD
+                    v[out_net[loop_tear[t0 + c]], ln] = yp[ln]
+                    col[ln] = c + 1
+                    if c + 1 < nt:
+                        o = out_net[loop_tear[t0 + c + 1]]
+                        yp[ln] = v[o, ln]
+                        v[o, ln] = yp[ln] + LOOP_FD
+                        chord = False
+                    elif not _factor(J, jl, nt, piv):
+                        status[ln] = LOOP_SINGULAR
+                        info[ln] = j
+                        more = False
+                        chord = False
+                    else:
+                        have[jl] = 1
+                        fresh[ln] = True
+                        stale[ln] = True
+                elif phase[ln] == ITER:
+                    stale[ln] = False
+                    it[ln] += 1
+                elif have[jl] == 0:               # BASE, and no Jacobian yet
+                    phase[ln] = FD
+                    col[ln] = 0
+                    o = out_net[loop_tear[t0]]
+                    yp[ln] = v[o, ln]
+                    v[o, ln] = yp[ln] + LOOP_FD
+                    chord = False
+                if chord:                         # the kernel's _chord_step: dy = -J^-1 R[0], its _lu_solve
+                    for z in range(nt):
+                        dy[z] = -R[ln, 0, z]
+                    for c in range(nt):
+                        pz = piv[jl, c]
+                        if pz != c:
+                            tmp = dy[c]
+                            dy[c] = dy[pz]
+                            dy[pz] = tmp
+                    for c in range(nt):
+                        for z in range(c + 1, nt):
+                            dy[z] -= J[jl, z, c] * dy[c]
+                    for c in range(nt - 1, -1, -1):
+                        sz = dy[c]
+                        for z in range(c + 1, nt):
+                            sz -= J[jl, c, z] * dy[z]
+                        dy[c] = sz / J[jl, c, c]
+                    step = 0.0
+                    for z in range(nt):
+                        if abs(dy[z]) > step:
+                            step = abs(dy[z])
+                    if step < LOOP_TOL:
+                        clipped = False
+                        for z in range(nt):
+                            b = loop_tear[t0 + z]
+                            y = v[out_net[b], ln]
+                            dem[b, ln] = y
+                            if abs(y) > MU:
+                                v[out_net[b], ln] = _clip(y)
+                                clipped = True
+                        if clipped or stale[ln] or commit:
+                            phase[ln] = FINAL     # settle the body on the final (clipped) tears
+                        else:
+                            more = False
+                    elif it[ln] == LOOP_MAXIT:
+                        status[ln] = LOOP_DIVERGED
+                        info[ln] = j
+                        more = False
+                    elif not fresh[ln] and (it[ln] == LOOP_CHORD or step > LOOP_STALE):
+                        phase[ln] = FD            # an old Jacobian, slow or stale: find it afresh
+                        col[ln] = 0
+                        o = out_net[loop_tear[t0]]
+                        yp[ln] = v[o, ln]
+                        v[o, ln] = yp[ln] + LOOP_FD
+                    else:
+                        for z in range(nt):
+                            v[out_net[loop_tear[t0 + z]], ln] += dy[z]
+                        phase[ln] = ITER
+                if more:
                     again = True
                     slot[ln] = 1 if phase[ln] == FD or phase[ln] == FINAL else 0
                     settles[ln] = commit and phase[ln] == FINAL
@@ -497,105 +577,6 @@ def _records(lr, pc, pc1, pf, t, commit):
             else:
                 for ln in range(la, lb):
                     settles[ln] = True
-
-
-@njit(cache=True, inline="always")
-def _close(lr, ln, j, jl, t0, nt, commit):
-    """LOOP_CLOSE of :func:`arrow_analog.kernel._run_records` for loop j in lane ln (its Jacobian in row jl):
-    whether the lane's body is to be run again.  A lane whose loop is singular or does not settle stops."""
-    phase, it, col, yp, fresh, stale, _slot, _solving, _settles, R = lr.loops
-    v, dem = lr.work.v, lr.work.dem
-    J, _R, dy, _info, piv, have = lr.work.ws
-    out_net, loop_tear = lr.arrays.out, lr.arrays.loop_tear
-    if phase[ln] == FINAL:
-        return False
-    chord = True
-    if phase[ln] == FD:
-        c = col[ln]
-        for z in range(nt):
-            J[jl, z, c] = (R[ln, 1, z] - R[ln, 0, z]) / LOOP_FD
-        v[out_net[loop_tear[t0 + c]], ln] = yp[ln]
-        col[ln] = c + 1
-        if c + 1 < nt:
-            o = out_net[loop_tear[t0 + c + 1]]
-            yp[ln] = v[o, ln]
-            v[o, ln] = yp[ln] + LOOP_FD
-            chord = False
-        else:
-            if not _factor(J, jl, nt, piv):
-                lr.lanes.status[ln] = LOOP_SINGULAR
-                lr.lanes.info[ln] = j
-                return False
-            have[jl] = 1
-            fresh[ln] = True
-            stale[ln] = True
-    elif phase[ln] == ITER:
-        stale[ln] = False
-        it[ln] += 1
-    elif have[jl] == 0:
-        phase[ln] = FD
-        col[ln] = 0
-        o = out_net[loop_tear[t0]]
-        yp[ln] = v[o, ln]
-        v[o, ln] = yp[ln] + LOOP_FD
-        chord = False
-    if chord:
-        for z in range(nt):                 # the kernel's _chord_step: dy = -J^-1 R[0]
-            dy[z] = -R[ln, 0, z]
-        _lu_solve(J, jl, nt, piv, dy)
-        step = 0.0
-        for z in range(nt):
-            if abs(dy[z]) > step:
-                step = abs(dy[z])
-        if step < LOOP_TOL:
-            clipped = False
-            for z in range(nt):
-                b = loop_tear[t0 + z]
-                y = v[out_net[b], ln]
-                dem[b, ln] = y
-                if abs(y) > MU:
-                    v[out_net[b], ln] = _clip(y)
-                    clipped = True
-            if clipped or stale[ln] or commit:
-                phase[ln] = FINAL
-            else:
-                return False
-        elif it[ln] == LOOP_MAXIT:
-            lr.lanes.status[ln] = LOOP_DIVERGED
-            lr.lanes.info[ln] = j
-            return False
-        elif not fresh[ln] and (it[ln] == LOOP_CHORD or step > LOOP_STALE):
-            phase[ln] = FD
-            col[ln] = 0
-            o = out_net[loop_tear[t0]]
-            yp[ln] = v[o, ln]
-            v[o, ln] = yp[ln] + LOOP_FD
-        else:
-            for z in range(nt):
-                v[out_net[loop_tear[t0 + z]], ln] += dy[z]
-            phase[ln] = ITER
-    return True
-
-
-@njit(cache=True, inline="always")
-def _wsum(a, i, v, ln):
-    """The kernel's ``_wsum`` for lane ln: block i's summing inputs, in order."""
-    s = 0.0
-    for k in range(a.in0[i], a.in1[i]):
-        s += a.in_gain[k] * v[a.in_net[k], ln]
-    return s
-
-
-@njit(cache=True, inline="always")
-def _block_inputs(acc, v, a, i, L):
-    """acc[l] = block i's summing inputs in lane l, added as the kernel's ``_wsum`` adds them, every lane at once."""
-    for ln in range(L):
-        acc[ln] = 0.0
-    for k in range(a.in0[i], a.in1[i]):
-        g = a.in_gain[k]
-        net = a.in_net[k]
-        for ln in range(L):
-            acc[ln] += g * v[net, ln]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -681,11 +662,39 @@ def run(lr, n0, n1, final, t0, dt, halt):
                     info = lr.lanes.info[ln]
                     _stop(lr, ln, status[ln], n, t)
                     lr.lanes.info[ln] = info
-            for q in range(a.integ.shape[0]):
-                i = a.integ[q]
+            n_int = a.integ.shape[0]
+            for q in range(n_int + a.servos.shape[0]):     # the integrators', then the servos' derivatives
+                i = a.integ[q] if q < n_int else a.servos[q - n_int]
                 s = a.st[i]
+                for ln in range(L):              # the kernel's _wsum of the block's inputs, every lane at once
+                    acc[ln] = 0.0
+                for k in range(a.in0[i], a.in1[i]):
+                    g = a.in_gain[k]
+                    net = a.in_net[k]
+                    for ln in range(L):
+                        acc[ln] += g * v[net, ln]
+                if q >= n_int:
+                    p = a.p0[i]
+                    for ln in range(L):
+                        wn = par[p + SERVO_WN, ln]
+                        lo = par[p + SERVO_LO, ln]
+                        hi = par[p + SERVO_HI, ln]
+                        cmd = _between(acc[ln], lo, hi)
+                        rate = xs[s + 1, ln]
+                        lim = par[p + SERVO_RATE, ln]
+                        if lim > 0.0:
+                            if rate > lim:
+                                rate = lim
+                            elif rate < -lim:
+                                rate = -lim
+                        if (xs[s, ln] >= hi and rate > 0.0) or (xs[s, ln] <= lo and rate < 0.0):
+                            rate = 0.0
+                        K[j, s, ln] = rate
+                        K[j, s + 1, ln] = wn * wn * (cmd - xs[s, ln]) - 2.0 * par[p + SERVO_ZETA, ln] * wn * xs[s + 1, ln]
+                        if commit:               # its command, against the shaft's end (the latch's)
+                            dem[i, ln] = acc[ln]
+                    continue
                 ctl = a.aux[i]
-                _block_inputs(acc, v, a, i, L)
                 for ln in range(L):
                     m = mode[s, ln]
                     if ctl >= 0 and v[ctl, ln] > 0.0:
@@ -697,27 +706,6 @@ def run(lr, n0, n1, final, t0, dt, halt):
                     if (xs[s, ln] >= MU and rr > 0.0) or (xs[s, ln] <= -MU and rr < 0.0):
                         rr = 0.0
                     K[j, s, ln] = rr
-            for q in range(a.servos.shape[0]):
-                i = a.servos[q]
-                s = a.st[i]
-                p = a.p0[i]
-                _block_inputs(acc, v, a, i, L)
-                for ln in range(L):
-                    wn = par[p + SERVO_WN, ln]
-                    lo = par[p + SERVO_LO, ln]
-                    hi = par[p + SERVO_HI, ln]
-                    cmd = _between(acc[ln], lo, hi)
-                    rate = xs[s + 1, ln]
-                    lim = par[p + SERVO_RATE, ln]
-                    if lim > 0.0:
-                        if rate > lim:
-                            rate = lim
-                        elif rate < -lim:
-                            rate = -lim
-                    if (xs[s, ln] >= hi and rate > 0.0) or (xs[s, ln] <= lo and rate < 0.0):
-                        rate = 0.0
-                    K[j, s, ln] = rate
-                    K[j, s + 1, ln] = wn * wn * (cmd - xs[s, ln]) - 2.0 * par[p + SERVO_ZETA, ln] * wn * xs[s + 1, ln]
             if not commit:
                 continue
             # -- the commit's overload latch and recording: in each lane, the kernel's, in its order --
@@ -728,17 +716,15 @@ def run(lr, n0, n1, final, t0, dt, halt):
                 for ln in range(L):
                     d = abs(xraw[s, ln])
                     if d <= MU and mode[s, ln] == MODE_OP and abs(x[s, ln]) >= MU:
-                        rr = -_wsum(a, i, v, ln)
+                        rr = 0.0                 # the kernel's -_wsum: is the limit holding it against its input?
+                        for k in range(a.in0[i], a.in1[i]):
+                            rr += a.in_gain[k] * v[a.in_net[k], ln]
+                        rr = -rr
                         if (x[s, ln] >= MU and rr > 0.0) or (x[s, ln] <= -MU and rr < 0.0):
                             d = HELD_DEMAND
                     dem[i, ln] = d
                     if ctl >= 0 and a.aux2[i] == MODE_IC and v[ctl, ln] > 0.0:
                         x[s, ln] = ic[s, ln]
-            for q in range(a.servos.shape[0]):
-                i = a.servos[q]
-                _block_inputs(acc, v, a, i, L)
-                for ln in range(L):
-                    dem[i, ln] = acc[ln]
             for ln in range(L):
                 fresh[ln] = False
                 bad[ln] = -1 if status[ln] == RUNNING else -2      # -2: a stopped lane, not latched

@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 import arrow_analog
-from arrow_analog import lanes
 from arrow_analog.errors import LoopError, NonFiniteError, SettingError
 from arrow_analog.flight.arrow import control_inputs
 from arrow_analog.flight.scenario import load_scenario, set_up
@@ -149,20 +148,6 @@ def test_bad_lanes_refused(every_kind):
         every_kind.run_batch([{}], 0.1, lanes=0)
     with pytest.raises(SettingError, match="engine is one of"):
         every_kind.run_batch([{}], 0.1, engine="lanez")
-
-
-def test_segment_is_the_kernels_scan():
-    """A card's search from any segment ends where the kernel's scan from the first tap ends, NaN included."""
-    from arrow_analog.kernel import _interp
-    taps = np.array([-100.0, -60.0, -20.0, 0.0, 5.0, 40.0, 100.0])
-    vals = np.linspace(-1.0, 1.0, taps.size)
-    last = taps.size - 1
-    for u in np.concatenate([np.linspace(-99.9, 99.9, 301), taps[1:-1], [np.nan]]):
-        for j in range(last):
-            k = lanes._segment.py_func(taps, 0, last, u, j)
-            f = vals[k] + (vals[k + 1] - vals[k]) * (u - taps[k]) / (taps[k + 1] - taps[k])
-            ref = _interp.py_func(taps, vals, 0, taps.size, u)
-            assert f == ref or (np.isnan(f) and np.isnan(ref)), (u, j)
 
 
 def test_signals_are_each_lanes_own(every_kind):
