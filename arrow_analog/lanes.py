@@ -292,7 +292,6 @@ def _records(lr, pc, pc1, pf, t, commit):
     J, _R, dy, _info, piv, have = lr.work.ws
     out_net, loop_tear, info = a.out, a.loop_tear, lr.lanes.info
     L = v.shape[1]
-    la, lb = 0, L               # the lanes the records are run for: every lane
     cm = commit
     r = 0                       # the loop being solved (every lane solves it at once, each in its own phase)
     j = 0
@@ -308,34 +307,46 @@ def _records(lr, pc, pc1, pf, t, commit):
         q = rec + HDR
         pc = q + n
         if op == SUMMER or op == SERVO or op == HIGHGAIN:   # its summing inputs, added in order, every lane at once
-            for ln in range(la, lb):
-                acc[ln] = 0.0
-            for k in range(n):
+            if n == 0:                      # (the kernel's s = 0.0; s += gain * v, ...: the first term added to 0.0)
+                for ln in range(L):
+                    acc[ln] = 0.0
+            else:
+                g = gain[pf]
+                a0 = code[q]
+                for ln in range(L):
+                    acc[ln] = 0.0 + g * v[a0, ln]
+            for k in range(1, n):
                 g = gain[pf + k]
                 a0 = code[q + k]
-                for ln in range(la, lb):
+                for ln in range(L):
                     acc[ln] += g * v[a0, ln]
             pf += n
         if op == SUMMER:
             if cm:
                 b = code[rec + HDR_BLOCK]
-                for ln in range(la, lb):
-                    dem[b, ln] = -acc[ln]
-            for ln in range(la, lb):
-                v[out, ln] = _clip(-acc[ln])
+                for ln in range(L):
+                    e = -acc[ln]
+                    dem[b, ln] = e
+                    v[out, ln] = _clip(e)
+            else:
+                for ln in range(L):
+                    v[out, ln] = _clip(-acc[ln])
         elif op == POT:
             a0 = code[q]
-            for ln in range(la, lb):
+            for ln in range(L):
                 v[out, ln] = par[p + POT_FRACTION, ln] * v[a0, ln]
         elif op == MULTIPLIER:
             a0 = code[q]
             a1 = code[q + 1]
             b = code[rec + HDR_BLOCK]
-            for ln in range(la, lb):
-                e = par[p + MULTIPLIER_K, ln] * v[a0, ln] * v[a1, ln] / MU
-                if cm:
+            if cm:
+                for ln in range(L):
+                    e = par[p + MULTIPLIER_K, ln] * v[a0, ln] * v[a1, ln] / MU
                     dem[b, ln] = e
-                v[out, ln] = _clip(e)
+                    v[out, ln] = _clip(e)
+            else:
+                for ln in range(L):
+                    v[out, ln] = _clip(par[p + MULTIPLIER_K, ln] * v[a0, ln] * v[a1, ln] / MU)
         elif op == CARD:
             exc = code[q]
             shaft = code[q + 1]
@@ -344,10 +355,11 @@ def _records(lr, pc, pc1, pf, t, commit):
             last = s0 + code[rec + HDR_AUX2] - 1
             g = lr.shaft[b]
             rising = lr.rising[g]
-            for ln in range(la, lb):
+            if cm:                                 # its demand: the wiper's place on the taps
+                for ln in range(L):
+                    dem[b, ln] = v[shaft, ln]
+            for ln in range(L):
                 u = v[shaft, ln]
-                if cm:
-                    dem[b, ln] = u
                 if u < tab_x[s0]:                  # the kernel's _interp: the segment the group's wiper is on,
                     f = tab_y[s0]                  # found (from the last) when the wiper has moved
                 elif u >= tab_x[last]:
@@ -374,16 +386,19 @@ def _records(lr, pc, pc1, pf, t, commit):
                 v[out, ln] = f * v[exc, ln]
         elif op == SERVO:
             b = code[rec + HDR_BLOCK]
-            for ln in range(la, lb):
-                if cm:
+            if cm:                                 # its command, against the shaft's end
+                for ln in range(L):
                     dem[b, ln] = acc[ln]
-                v[out, ln] = _between(acc[ln], par[p + SERVO_LO, ln], par[p + SERVO_HI, ln])
+                    v[out, ln] = _between(acc[ln], par[p + SERVO_LO, ln], par[p + SERVO_HI, ln])
+            else:
+                for ln in range(L):
+                    v[out, ln] = _between(acc[ln], par[p + SERVO_LO, ln], par[p + SERVO_HI, ln])
         elif op == RELAY:
             c0 = code[q]
             a1 = code[q + 1]
             a2 = code[q + 2]
             i = code[rec + HDR_BLOCK]
-            for ln in range(la, lb):
+            for ln in range(L):
                 e1 = v[c0, ln]
                 h = par[p + RELAY_HYSTERESIS, ln]
                 if h > 0.0:
@@ -399,11 +414,11 @@ def _records(lr, pc, pc1, pf, t, commit):
                 v[out, ln] = v[a2, ln] if on > 0.5 else v[a1, ln]
         elif op == LIMITER:
             a0 = code[q]
-            for ln in range(la, lb):
+            for ln in range(L):
                 v[out, ln] = _between(v[a0, ln], par[p + LIMITER_LO, ln], par[p + LIMITER_HI, ln])
         elif op == DEADZONE:
             a0 = code[q]
-            for ln in range(la, lb):
+            for ln in range(L):
                 e = v[a0, ln]
                 d = par[p + DEADZONE_D, ln]
                 if e > d:
@@ -414,7 +429,7 @@ def _records(lr, pc, pc1, pf, t, commit):
                     v[out, ln] = 0.0
         elif op == DIODE:
             a0 = code[q]
-            for ln in range(la, lb):
+            for ln in range(L):
                 e = v[a0, ln] - par[p + DIODE_BIAS, ln]
                 if par[p + DIODE_FORWARD, ln] > 0.5:
                     v[out, ln] = e if e > 0.0 else 0.0
@@ -425,7 +440,7 @@ def _records(lr, pc, pc1, pf, t, commit):
             a1 = code[q + 1]
             a2 = code[q + 2]
             o2 = code[rec + HDR_AUX]
-            for ln in range(la, lb):
+            for ln in range(L):
                 th = v[a2, ln] * par[p + RESOLVER_DEG_PER_VOLT, ln] * DEG
                 x = v[a0, ln]
                 y = v[a1, ln]
@@ -434,7 +449,7 @@ def _records(lr, pc, pc1, pf, t, commit):
                 v[out, ln] = x * c - y * sn
                 v[o2, ln] = x * sn + y * c
         elif op == INPUT:
-            for ln in range(la, lb):
+            for ln in range(L):
                 s0 = lane_code[ln, rec + HDR_AUX]
                 if s0 != NONE:                     # the kernel's _interp over the lane's own table, at t
                     last = s0 + lane_code[ln, rec + HDR_AUX2] - 1
@@ -454,14 +469,14 @@ def _records(lr, pc, pc1, pf, t, commit):
                                                                             + par[p + INPUT_PHASE_DEG, ln] * DEG)
                                   + par[p + INPUT_SINE_OFFSET, ln])
         elif op == HIGHGAIN:                  # in a loop's body: its residual, in each lane's row of R
-            for ln in range(la, lb):
+            for ln in range(L):
                 R[ln, slot[ln], r] = v[out, ln] / par[p + HIGHGAIN_GAIN, ln] + acc[ln]
             r += 1
         elif op == LOOP_OPEN:
             j = code[rec + HDR_AUX]
             body_pc = pc
             body_pf = pf
-            for ln in range(la, lb):
+            for ln in range(L):
                 phase[ln] = BASE
                 it[ln] = 0
                 fresh[ln] = False
@@ -476,7 +491,7 @@ def _records(lr, pc, pc1, pf, t, commit):
             t0 = lt0[j]
             nt = lt0[j + 1] - t0
             again = False
-            for ln in range(la, lb):
+            for ln in range(L):
                 if not solving[ln]:
                     continue
                 # -- the interpreter's LOOP_CLOSE in lane ln, its Jacobian in row jl: is its body run again?
@@ -575,7 +590,7 @@ def _records(lr, pc, pc1, pf, t, commit):
                 pc = body_pc
                 pf = body_pf
             else:
-                for ln in range(la, lb):
+                for ln in range(L):
                     settles[ln] = True
 
 
@@ -666,9 +681,16 @@ def run(lr, n0, n1, final, t0, dt, halt):
             for q in range(n_int + a.servos.shape[0]):     # the integrators', then the servos' derivatives
                 i = a.integ[q] if q < n_int else a.servos[q - n_int]
                 s = a.st[i]
-                for ln in range(L):              # the kernel's _wsum of the block's inputs, every lane at once
-                    acc[ln] = 0.0
-                for k in range(a.in0[i], a.in1[i]):
+                k0, k1 = a.in0[i], a.in1[i]      # the kernel's _wsum of the block's inputs, every lane at once
+                if k1 == k0:
+                    for ln in range(L):
+                        acc[ln] = 0.0
+                else:
+                    g = a.in_gain[k0]
+                    net = a.in_net[k0]
+                    for ln in range(L):
+                        acc[ln] = 0.0 + g * v[net, ln]
+                for k in range(k0 + 1, k1):
                     g = a.in_gain[k]
                     net = a.in_net[k]
                     for ln in range(L):
