@@ -215,26 +215,32 @@ def _doublets(n: int) -> list:
 
 
 def batch_lines(scenario, flights: int, single: int, t_end: float = 60.0) -> float:
-    """Print flights/s of ``flights`` Arrow flights in one :meth:`Machine.run_batch` and of ``single`` flights flown
+    """Print flights/s of ``flights`` Arrow flights in one :meth:`Machine.run_batch`, on each of its batch engines
+    (the lanes interpreter; the generated kernel, a run a flight on threads), and of ``single`` flights flown
     one after another through :func:`~arrow_analog.flight.scenario.fly` (the trim, the patch compiled with the
-    flight's inputs, the run), with the CPU seconds a flight; the ratios.  The batch on the default engine (the
-    generated kernel, compiled first, untimed); the single flights on it and on the interpreter (the way a
-    flight was flown before issue 10).  Every flight is ``t_end`` s of the scenario with its own elevator
-    doublet; the batch keeps each flight's peaks (``reduce="peaks"``) of the scenario's recorded nets, which
-    each single flight must equal."""
+    flight's inputs, the run), with the CPU seconds a flight; the ratios.  The generated kernel is compiled
+    first, untimed; the single flights run on it and on the interpreter (the way a flight was flown before
+    issue 10).  Every flight is ``t_end`` s of the scenario with its own elevator doublet; a batch keeps each
+    flight's peaks (``reduce="peaks"``) of the scenario's recorded nets, which each single flight must equal.
+    Returns the best batch's flights/s over the single flights' on the generated kernel."""
     import dataclasses
     from .flight.arrow import control_inputs
     from .flight.scenario import fly, load_scenario, set_up
     sc = dataclasses.replace(load_scenario(scenario), t_end=float(t_end))
     signals = _doublets(max(flights, single))
     set_up(sc)[0].run(0.0, dt=sc.dt, record=sc.record[:1], engine="generated", progress=False)   # compiled, untimed
-    t0, c0 = time.perf_counter(), time.process_time()
-    m, _trim, settings, _x0 = set_up(sc)
-    block = control_inputs(m.patch)["de"][0]
-    variants = [{"set": settings, "inputs": {block: {"signal": s, "units": "eng"}}} for s in signals[:flights]]
-    peaks = m.run_batch(variants, sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, reduce="peaks")
-    batch_s, batch_cpu = time.perf_counter() - t0, time.process_time() - c0
-    engine = m.run(0.0, dt=sc.dt, record=sc.record[:1], progress=False).engine
+    batches, peaks = {}, None
+    for engine in ("lanes", "generated"):
+        t0, c0 = time.perf_counter(), time.process_time()
+        m, _trim, settings, _x0 = set_up(sc)
+        block = control_inputs(m.patch)["de"][0]
+        variants = [{"set": settings, "inputs": {block: {"signal": s, "units": "eng"}}} for s in signals[:flights]]
+        out = m.run_batch(variants, sc.t_end, dt=sc.dt, every=sc.every, record=sc.record, reduce="peaks",
+                          engine=engine)
+        batches[engine] = (time.perf_counter() - t0, time.process_time() - c0)
+        if peaks is not None and out != peaks:
+            print("  the batch engines' peaks differ")
+        peaks = out
     failed = sum(isinstance(p, Exception) for p in peaks)
     from . import machine
     rates = {}
@@ -253,14 +259,19 @@ def batch_lines(scenario, flights: int, single: int, t_end: float = 60.0) -> flo
         rates[name] = single / single_s
         print(f"single, {single} {t_end:g}-s Arrow flights one after another through fly() with their set-up, "
               f"{name}: {rates[name]:.2f} flights/s  ({single_s:.1f} s, {single_cpu / single:.2f} s CPU a flight)")
-    rate_b = flights / batch_s
     note = "" if flights >= 1000 and t_end == 60.0 else "; the issue's figure is 1,000 60-s flights: --flights 1000"
-    print(f"batch, {flights} {t_end:g}-s Arrow flights (each its own doublet), {engine} engine, "
-          f"{os.cpu_count()} threads: {rate_b:.2f} flights/s  ({batch_s:.1f} s with the set-up, "
-          f"{batch_cpu / flights:.2f} s CPU a flight{note}{f'; {failed} failed' if failed else ''})")
-    for name, rate in rates.items():
-        print(f"  batch / single ({name}): {rate_b / rate:.1f}x")
-    return rate_b / rates["generated"]
+    how = {"lanes": f"lanes of {min(machine.LANES, -(-flights // (os.cpu_count() or 1)))}",
+           "generated": "the generated kernel, a run a flight"}
+    best = 0.0
+    for engine, (wall, cpu) in batches.items():
+        rate_b = flights / wall
+        best = max(best, rate_b)
+        print(f"batch, {flights} {t_end:g}-s Arrow flights (each its own doublet), {how[engine]}, "
+              f"{os.cpu_count()} threads: {rate_b:.2f} flights/s  ({wall:.1f} s with the set-up, "
+              f"{cpu / flights:.2f} s CPU a flight{note}{f'; {failed} failed' if failed else ''})")
+        for name, rate in rates.items():
+            print(f"  batch ({engine}) / single ({name}): {rate_b / rate:.1f}x")
+    return best / rates["generated"]
 
 
 def engines_main(args) -> dict:

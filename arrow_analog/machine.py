@@ -191,8 +191,11 @@ class Machine:
           done for every lane in a row: the cost of interpreting the patch
           program is paid once for all of them.  The calls run on
           ``threads`` threads (default: one per core), each a group of lanes.
-        * ``"auto"`` (the default): lanes, for a card set with at least
-          :data:`LANES_FROM` variants; otherwise as ``run``'s ``auto``.
+        * ``"auto"`` (the default): as ``run``'s ``auto``, each variant its
+          own run, where that is the generated kernel (compiled: it runs a
+          lane faster than the lanes interpreter, measured by ``arrow-analog
+          bench``); otherwise lanes, for a card set with at least
+          :data:`LANES_FROM` variants (:func:`batch_engine`).
         * ``"generated"``, ``"interpreter"``, ``"oracle"``: each variant is
           its own run of that engine, as :meth:`run` makes it, on the threads.
 
@@ -239,10 +242,10 @@ class Machine:
             key = _card_key(cards)
             if key not in machines:
                 m = self if cards is None else self._with_cards(cards)
-                if asked == "lanes" or (asked == "auto" and counts[key] >= LANES_FROM):
-                    machines[key] = (m, None, "lanes")
-                else:
-                    machines[key] = (m, *m._step_function(asked))
+                step_fn, ran = m._step_function("interpreter" if asked == "lanes" else asked)
+                if batch_engine(asked, ran, counts[key]) == "lanes":
+                    step_fn, ran = None, "lanes"
+                machines[key] = (m, step_fn, ran)
             return machines[key]
         plans = []
         for i, var in enumerate(variants):
@@ -547,6 +550,23 @@ class Machine:
 LANES = 32
 #: ``run_batch(engine="auto")`` runs a card set's variants as lanes when it has at least this many
 LANES_FROM = 4
+
+
+def batch_engine(asked: str, single: str, n: int) -> str:
+    """What runs a card set's ``n`` variants in :meth:`Machine.run_batch` when ``asked`` for an engine, and a
+    single run would take ``single``: "lanes", or ``single`` (each variant its own run, on threads).
+
+    ``auto`` takes the generated kernel where a run would (it is compiled: it runs a lane faster than the
+    lanes interpreter does), else lanes for :data:`LANES_FROM` variants or more (they compile nothing).
+
+    >>> batch_engine("auto", "generated", 100), batch_engine("auto", "interpreter", 100)
+    ('generated', 'lanes')
+    >>> batch_engine("auto", "interpreter", 2), batch_engine("lanes", "interpreter", 1)
+    ('interpreter', 'lanes')
+    """
+    if asked == "lanes" or (asked == "auto" and single != "generated" and n >= LANES_FROM):
+        return "lanes"
+    return single
 
 
 def _card_key(cards):

@@ -135,11 +135,15 @@ def test_the_arrow_as_lanes():
     assert len({lane.data.tobytes() for lane in out}) == len(out)
 
 
-def test_auto_runs_lanes_for_enough_variants(every_kind):
-    from arrow_analog.machine import LANES_FROM
+def test_auto_runs_lanes_for_enough_variants_without_the_generated_kernel(every_kind, monkeypatch):
+    from arrow_analog import codegen, kernel
+    from arrow_analog.machine import LANES_FROM, batch_engine
+    assert batch_engine("auto", "generated", 1000) == "generated"
+    assert [batch_engine("auto", "interpreter", n) for n in (LANES_FROM - 1, LANES_FROM)] == ["interpreter", "lanes"]
+    monkeypatch.setattr(codegen, "choose", lambda k, engine: (kernel.run, "interpreter"))
     few = every_kind.run_batch([{}] * (LANES_FROM - 1), 0.1, engine="auto", threads=1)
     many = every_kind.run_batch([{}] * LANES_FROM, 0.1, engine="auto", threads=1)
-    assert {r.engine for r in few} != {"lanes"} and {r.engine for r in many} == {"lanes"}
+    assert {r.engine for r in few} == {"interpreter"} and {r.engine for r in many} == {"lanes"}
     same(few[0], many[-1])
 
 
