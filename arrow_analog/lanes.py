@@ -594,6 +594,24 @@ def _records(lr, pc, pc1, pf, t, commit):
                     settles[ln] = True
 
 
+@njit(cache=True, inline="always")
+def _tableau_sum(out, x, K, w, n, dt):
+    """out = x + dt * sum_l w[l] K[l] over the first n stages (zero weights skipped), every state and lane, in the
+    kernel's order: a stage's state (w: the tableau's row of A) or the step's end (w: its b)."""
+    for s in range(x.shape[0]):
+        for ln in range(x.shape[1]):
+            out[s, ln] = 0.0
+    for k in range(n):
+        c = w[k]
+        if c != 0.0:
+            for s in range(x.shape[0]):
+                for ln in range(x.shape[1]):
+                    out[s, ln] += c * K[k, s, ln]
+    for s in range(x.shape[0]):
+        for ln in range(x.shape[1]):
+            out[s, ln] = x[s, ln] + dt * out[s, ln]
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def run(lr, n0, n1, final, t0, dt, halt):
     """Advance every lane of ``lr`` (:func:`pack`) over steps n0 .. n1 (and commit n1 too when ``final``).
@@ -642,18 +660,7 @@ def run(lr, n0, n1, final, t0, dt, halt):
                     for ln in range(L):
                         xs[s, ln] = x[s, ln]
             else:
-                for s in range(nx):
-                    for ln in range(L):
-                        xs[s, ln] = 0.0
-                for l_ in range(j):
-                    c = A[j, l_]
-                    if c != 0.0:
-                        for s in range(nx):
-                            for ln in range(L):
-                                xs[s, ln] += c * K[l_, s, ln]
-                for s in range(nx):
-                    for ln in range(L):
-                        xs[s, ln] = x[s, ln] + dt * xs[s, ln]
+                _tableau_sum(xs, x, K, A[j], j, dt)
             # -- the evaluation at (t + C[j] dt, xs) --
             for q in range(a.integ.shape[0]):
                 i = a.integ[q]
@@ -802,18 +809,10 @@ def run(lr, n0, n1, final, t0, dt, halt):
                 break
         if n == n1:
             break
+        _tableau_sum(xs, x, K, B, ns, dt)
         for s in range(nx):
             for ln in range(L):
-                xs[s, ln] = 0.0
-        for j in range(ns):
-            c = B[j]
-            if c != 0.0:
-                for s in range(nx):
-                    for ln in range(L):
-                        xs[s, ln] += c * K[j, s, ln]
-        for s in range(nx):
-            for ln in range(L):
-                x[s, ln] = x[s, ln] + dt * xs[s, ln]
+                x[s, ln] = xs[s, ln]
         for q in range(a.integ.shape[0]):
             s = a.st[a.integ[q]]
             for ln in range(L):

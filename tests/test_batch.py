@@ -95,14 +95,19 @@ def test_batch_peaks_and_halts(every_kind):
         same(h, every_kind.run(1.0, record=nets, engine="interpreter", halt_on_overload=True, **var))
 
 
-def test_a_failing_lane_keeps_its_error_and_the_others_run():
-    m = arrow_analog.load_string("""
+#: a product that goes infinite when its input jumps to 1e308 V (signal INF)
+OVERFLOWING = """
 blocks:
   - {name: BIG, kind: input, signal: {constant: 10}, out: big}
   - {name: M1, kind: multiplier, x: big, y: big, out: m}
   - {name: I1, kind: integrator, in: {m: 1}, out: x}
-""")
-    inf = {"BIG": {"table": [[0, 10], [0.3, 10], [0.3, 1e308], [1, 1e308]]}}
+"""
+INF = {"BIG": {"table": [[0, 10], [0.3, 10], [0.3, 1e308], [1, 1e308]]}}
+
+
+def test_a_failing_lane_keeps_its_error_and_the_others_run():
+    m = arrow_analog.load_string(OVERFLOWING)
+    inf = INF
     out = m.run_batch([{}, {"inputs": inf}, {"set": {"M1.k": 0.5}}], 1.0, dt=1e-2)
     assert isinstance(out[1], NonFiniteError) and out[1].element == "M1"
     with pytest.raises(NonFiniteError) as e:

@@ -16,7 +16,7 @@ from arrow_analog.flight.arrow import control_inputs
 from arrow_analog.flight.scenario import load_scenario, set_up
 
 from conftest import ROOT
-from test_batch import SIGNALS, _variants
+from test_batch import INF, OVERFLOWING, SIGNALS, _variants
 from test_codegen import EVERY_KIND, EXAMPLES, MODES, same
 
 
@@ -103,13 +103,8 @@ def test_a_lane_that_stops_stops_alone():
 
 
 def test_a_lane_gone_nan_stops_alone():
-    m = arrow_analog.load_string("""
-blocks:
-  - {name: BIG, kind: input, signal: {constant: 10}, out: big}
-  - {name: M1, kind: multiplier, x: big, y: big, out: m}
-  - {name: I1, kind: integrator, in: {m: 1}, out: x}
-""")
-    inf = {"BIG": {"table": [[0, 10], [0.3, 10], [0.3, 1e308], [1, 1e308]]}}
+    m = arrow_analog.load_string(OVERFLOWING)
+    inf = INF
     variants = [{}, {"inputs": inf}, {"set": {"M1.k": 0.5}}, {"inputs": inf, "set": {"M1.k": 0.2}}]
     out = m.run_batch(variants, 1.0, dt=1e-2, engine="lanes")
     assert isinstance(out[1], NonFiniteError) and out[1].element == "M1"
