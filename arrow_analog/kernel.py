@@ -474,6 +474,15 @@ def run(r, n0, n1, final, t0, dt, halt, evaluate=None):
         p_tx, p_ty, p_code, p_out, p_tear = _ptr(a.tab_x), _ptr(a.tab_y), _ptr(a.code), _ptr(a.out), _ptr(a.loop_tear)
         p_J, p_R, p_dy, p_info, p_piv, p_have = _ptr(J), _ptr(R), _ptr(dy), _ptr(info), _ptr(piv), _ptr(have)
         p_xs, p_K, p_mode, p_dem, p_wiper = _ptr(xs), _ptr(K), _ptr(mode), _ptr(dem), _ptr(wiper)
+    span = np.empty((a.watch.shape[0], 2))      # each watched block's span: within it, the latch has nothing to do
+    for q in range(a.watch.shape[0]):
+        i = a.watch[q]
+        if a.watch_kind[q] == WATCH_TAPS:        # a card's wiper: on its taps
+            span[q, 0] = a.tab_x[a.aux[i]]
+            span[q, 1] = a.tab_x[a.aux[i] + a.aux2[i] - 1]
+        else:                                    # an amplifier's (or a servo's) demand: within the machine unit
+            span[q, 0] = -MU
+            span[q, 1] = MU
     for n in range(n0, n1 + 1):
         if n == n1 and not final:
             return OK, n
@@ -588,6 +597,8 @@ def run(r, n0, n1, final, t0, dt, halt, evaluate=None):
             fresh = False
             for q in range(a.watch.shape[0]):
                 i = a.watch[q]
+                if span[q, 0] <= dem[i] <= span[q, 1]:
+                    continue                     # neither over nor NaN: what follows would do nothing
                 d = abs(dem[i])
                 w = a.watch_kind[q]
                 if w == WATCH_TAPS:              # a card: its wiper off the taps
