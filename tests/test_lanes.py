@@ -7,6 +7,8 @@ interpreter, whatever its place among the lanes and however many there are,
 and a lane that stops (a NaN, a loop that cannot settle, the first overload)
 must stop alone, as its single run stops.
 """
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -15,9 +17,10 @@ from arrow_analog.errors import LoopError, NonFiniteError, SettingError
 from arrow_analog.flight.arrow import control_inputs
 from arrow_analog.flight.scenario import load_scenario, set_up
 
-from conftest import ROOT
 from test_batch import INF, OVERFLOWING, SIGNALS, _variants
 from test_codegen import EVERY_KIND, EXAMPLES, MODES, same
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="module")
