@@ -115,7 +115,7 @@ def main(args) -> int:
     med_o, _, _ = _time(lambda: m.run(no * dt, dt=dt, engine="oracle", progress=False), 1)
     print(f"oracle (pure Python), RK4: {no / med_o:,.0f} steps/s  ({med_o:.2f} s for {no} steps)")
     startup(args.repeat)
-    peers(rates["bench"], rates["arrow"])
+    peers(rates["bench"], rates["arrow"], arrow_cpu=rates["arrow_cpu"])
     return 0
 
 
@@ -296,7 +296,14 @@ def engines_main(args) -> dict:
     flights = getattr(args, "flights", None) or BATCH_FLIGHTS
     batch_lines(scenario, flights, min(SINGLE_FLIGHTS, flights), t_end=seconds)
     fastest = lambda rates: rates.get("generated", rates["interpreter"])  # noqa: E731
-    return {"bench": fastest(bench), "arrow": fastest(arrow)}
+
+    def arrow_cpu(seconds=20.0):
+        """The Arrow's real-time factor in CPU seconds of one run on the fastest engine (for the peers' pairs)."""
+        engine = "generated" if "generated" in arrow else "interpreter"
+        c0 = time.process_time()
+        m.run(seconds, dt=sc.dt, every=10, engine=engine, progress=False, record=sc.record, set=settings)
+        return seconds / (time.process_time() - c0)
+    return {"bench": fastest(bench), "arrow": fastest(arrow), "arrow_cpu": arrow_cpu}
 
 
 # --------------------------------------------------------------------------- start-up
@@ -450,7 +457,8 @@ def pathsim_steps_per_s(steps: int = 50, seed: int = 1958):
 def jsbsim_real_time_factor(seconds: float = 60.0, rate_hz: float = 120.0):
     """JSBSim's c172x (the aircraft data its Python package ships), trimmed in straight and level
     flight at 4,000 ft and 100 kt, flown ``seconds`` at ``rate_hz``: (simulated / wall seconds of its
-    ``run()`` calls, the altitude change over the flight, ft), or None if JSBSim is not installed."""
+    ``run()`` calls, the altitude change over the flight, ft, simulated / CPU seconds), or None if JSBSim is
+    not installed."""
     try:
         import jsbsim
     except ImportError:
@@ -481,20 +489,24 @@ def jsbsim_real_time_factor(seconds: float = 60.0, rate_hz: float = 120.0):
         os.close(saved)
     h0, n = fdm["position/h-sl-ft"], int(round(seconds * rate_hz))
     try:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(n):
             fdm.run()
-        elapsed = time.perf_counter() - t0
+        elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
         climbed = fdm["position/h-sl-ft"] - h0
     finally:
         del fdm
         scratch.cleanup()
-    return n / rate_hz / elapsed, climbed
+    return n / rate_hz / elapsed, climbed, n / rate_hz / cpu
 
 
-def peers(bench_steps_per_s: float, arrow_steps_per_s: float, pathsim_steps: int = 50) -> dict:
+def peers(bench_steps_per_s: float, arrow_steps_per_s: float, pathsim_steps: int = 50, arrow_cpu=None,
+          pairs: int = 3) -> dict:
     """The peer lines: PathSim on the benchmark patch, JSBSim's c172x at 120 Hz against the Arrow at
-    RK4, 1 ms (this machine's figures measured in this run: passed in); each with the ratio."""
+    RK4, 1 ms (this machine's figures measured in this run: passed in); each with the ratio.  With
+    ``arrow_cpu`` (a function giving the Arrow's real-time factor in CPU seconds of a run), JSBSim and the
+    Arrow are also timed in turn, ``pairs`` times, in CPU seconds: on a shared machine a pair timed
+    together is the fairer ratio."""
     out = {}
     ps = pathsim_steps_per_s(pathsim_steps)
     if ps is None:
@@ -513,6 +525,14 @@ def peers(bench_steps_per_s: float, arrow_steps_per_s: float, pathsim_steps: int
         print(f"JSBSim {_version('jsbsim')}, c172x trimmed straight and level at 120 Hz: {js[0]:,.0f}x real "
               f"time (60 s; height held within {abs(js[1]):.1f} ft); the Arrow at RK4, 1 ms: {arrow_rtf:,.0f}x "
               f"real time, {arrow_rtf / js[0]:.2f} of JSBSim's")
+        if arrow_cpu is not None:
+            ours, theirs = [], []
+            for _ in range(pairs):
+                theirs.append(jsbsim_real_time_factor(20.0)[2])
+                ours.append(arrow_cpu(20.0))
+            a, j = statistics.median(ours), statistics.median(theirs)
+            print(f"  timed in turn in CPU seconds ({pairs} pairs of 20-s flights): the Arrow {a:,.0f}x, JSBSim "
+                  f"{j:,.0f}x real time: {a / j:.2f} of JSBSim's")
     return out
 
 

@@ -62,8 +62,8 @@ def test_pathsim_flies_the_same_patch_to_the_same_volts():
 def test_jsbsim_holds_the_c172x_in_straight_and_level_flight():
     """Where JSBSim is installed: the trimmed c172x flown 2 s at 120 Hz stays within a few feet."""
     pytest.importorskip("jsbsim")
-    rtf, climbed = bench.jsbsim_real_time_factor(seconds=2.0)
-    assert rtf > 0 and abs(climbed) < 5.0
+    rtf, climbed, cpu_rtf = bench.jsbsim_real_time_factor(seconds=2.0)
+    assert rtf > 0 and cpu_rtf > 0 and abs(climbed) < 5.0
 
 
 def test_a_start_up_figure_is_a_whole_command_in_a_fresh_process(tmp_path):
