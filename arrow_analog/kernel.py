@@ -467,7 +467,7 @@ def run(r, n0, n1, final, t0, dt, halt, evaluate=None):
     x, xraw, mode, mem, ic = r.state
     ev_n, ev_s, ev_mode, ev = r.events
     every, rec_idx, rec_t, rec, row = r.recorder
-    ov_first, ov_peak, ov_steps = r.latch
+    ov_first, ov_peak, ov_steps, span = r.latch
     v, dem, K, xs, ws, err = r.work
     ns = B.shape[0]
     nx = x.shape[0]
@@ -478,15 +478,6 @@ def run(r, n0, n1, final, t0, dt, halt, evaluate=None):
         p_tx, p_ty, p_code, p_out, p_tear = _ptr(a.tab_x), _ptr(a.tab_y), _ptr(a.code), _ptr(a.out), _ptr(a.loop_tear)
         p_J, p_R, p_dy, p_info, p_piv, p_have = _ptr(J), _ptr(R), _ptr(dy), _ptr(info), _ptr(piv), _ptr(have)
         p_xs, p_K, p_mode, p_dem, p_wiper = _ptr(xs), _ptr(K), _ptr(mode), _ptr(dem), _ptr(wiper)
-    span = np.empty((a.watch.shape[0], 2))      # each watched block's span: within it, the latch has nothing to do
-    for q in range(a.watch.shape[0]):
-        i = a.watch[q]
-        if a.watch_kind[q] == WATCH_TAPS:        # a card's wiper: on its taps
-            span[q, 0] = a.tab_x[a.aux[i]]
-            span[q, 1] = a.tab_x[a.aux[i] + a.aux2[i] - 1]
-        else:                                    # an amplifier's (or a servo's) demand: within the machine unit
-            span[q, 0] = -MU
-            span[q, 1] = MU
     for n in range(n0, n1 + 1):
         if n == n1 and not final:
             return OK, n
@@ -663,8 +654,9 @@ State = namedtuple("State", ["x", "xraw", "mode", "mem", "ic"])
 Events = namedtuple("Events", ["n", "state", "mode", "next"])
 #: what the recorder keeps: every ``every``-th commit, the nets ``nets``, into ``t`` and ``data`` up to ``row[0]``
 Recorder = namedtuple("Recorder", ["every", "nets", "t", "data", "row"])
-#: the overload latch, per watched block (amplifier, servo, card): time first overloaded (-1: never), peak |demand|, steps overloaded
-Latch = namedtuple("Latch", ["first", "peak", "steps"])
+#: the overload latch, per watched block (amplifier, servo, card): time first overloaded (-1: never), peak |demand|,
+#: steps overloaded; and its span (within it the latch has nothing to do: ±MU, a card's first to last tap)
+Latch = namedtuple("Latch", ["first", "peak", "steps", "span"])
 #: scratch: net voltages, demands, stage derivatives, stage state, loop workspace, the time of a failure
 Work = namedtuple("Work", ["v", "dem", "K", "xs", "ws", "err"])
 #: everything :func:`run` reads and writes, made by :func:`prepare`
@@ -687,6 +679,16 @@ def workspace(arrays, n_nets: int, n_states: int, n_stages: int) -> Work:
           np.zeros((nloop, ntear), dtype=np.int64), np.zeros(nloop, dtype=np.int64))
     return Work(np.zeros(n_nets), np.zeros(n_blocks), np.zeros((n_stages, max(n_states, 1))),
                 np.zeros(max(n_states, 1)), ws, np.zeros(1))
+
+
+def _spans(arrays) -> np.ndarray:
+    """Each watched block's span, ``(lo, hi)``: within it the latch has nothing to do (worked out once a run)."""
+    span = np.empty((arrays.watch.shape[0], 2))
+    span[:, 0], span[:, 1] = -MU, MU             # an amplifier's (or a servo's) demand: within the machine unit
+    for q in np.nonzero(arrays.watch_kind == WATCH_TAPS)[0]:
+        i = arrays.watch[q]                      # a card's wiper: on its taps
+        span[q] = arrays.tab_x[arrays.aux[i]], arrays.tab_x[arrays.aux[i] + arrays.aux2[i] - 1]
+    return span
 
 
 def prepare(arrays, tableau, n_nets: int, x, ic, mode, events=None, record=(), n_rows: int = 1, every: int = 1,
@@ -714,6 +716,6 @@ def prepare(arrays, tableau, n_nets: int, x, ic, mode, events=None, record=(), n
         events=Events(ev_n, ev_s, ev_mode, np.zeros(1, dtype=np.int64)),
         recorder=Recorder(int(every), nets, np.zeros(n_rows), np.zeros((n_rows, nets.shape[0])),
                           np.zeros(1, dtype=np.int64)),
-        latch=Latch(np.full(na, -1.0), np.zeros(na), np.zeros(na, dtype=np.int64)),
+        latch=Latch(np.full(na, -1.0), np.zeros(na), np.zeros(na, dtype=np.int64), _spans(arrays)),
         work=work,
     )
