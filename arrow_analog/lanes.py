@@ -84,9 +84,9 @@ LaneRecorder = namedtuple("LaneRecorder", ["every", "nets", "t", "data", "row"])
 #: per watched block and lane: the overload latch (``first[q, lane]`` ...)
 LaneLatch = namedtuple("LaneLatch", ["first", "peak", "steps"])
 #: scratch: nets, demands, stage derivatives, stage state, a summing input's sum per lane, a loop's workspace
-#: (J, R, dy, info, piv, have, the loops' rows lane by lane: row j * lanes + lane; R is :data:`Loops`'); per shaft (a group of
-#: cards with the same taps on one shaft) and lane, where the wiper was last found and on which segment; and
-#: per lane at a commit: a first overload, the block that went NaN or infinite (-1: none)
+#: (J, R, dy, info, piv, have, the loops' rows lane by lane: row j * lanes + lane; R is :data:`Loops`'); per
+#: shaft (a group of cards with the same taps on one shaft) and lane, where the wiper was last found and on
+#: which segment; and per lane at a commit: a first overload, the block that went NaN or infinite (-1: none)
 LaneWork = namedtuple("LaneWork", ["v", "dem", "K", "xs", "acc", "ws", "wiper_at", "wiper_seg", "fresh", "bad"])
 #: per lane: ``status`` (RUNNING, or how it stopped), the step it stopped at, the time, the loop or block that
 #: failed (``info``), and what it had when it stopped: nets, demands, state, relay memories
