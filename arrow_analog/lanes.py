@@ -103,6 +103,14 @@ LaneRun = namedtuple("LaneRun", ["arrays", "tableau", "par", "code", "lane_code"
 Loops = namedtuple("Loops", ["phase", "it", "col", "yp", "fresh", "stale", "slot", "solving", "settles", "R"])
 
 
+def exact() -> bool:
+    """Whether a lane is its single run to the bit here: not where numba vectorises ``sin`` and ``cos`` with
+    Intel's SVML (installed with the ``icc_rt`` package), whose results may differ in the last bit from the
+    C library's that the single run's scalar code calls (a resolver's, a sine input's)."""
+    import numba
+    return not numba.config.USING_SVML
+
+
 def pack(runs, n_common: int) -> LaneRun:
     """The prepared runs ``runs`` (of one program, one tableau, one recorder shape) side by side, as lanes.
 

@@ -22,6 +22,7 @@ import signal
 import sys
 import threading
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -248,6 +249,13 @@ class Machine:
             if unknown:
                 raise SettingError(f"variant {i}: {unknown[0]!r} is not one of {', '.join(VARIANT_KEYS)}")
             counts[_card_key(var.get("cards"))] = counts.get(_card_key(var.get("cards")), 0) + 1
+        exact = True                         # a lane is its single run to the bit (lanes.exact)
+        if asked in ("auto", "lanes"):
+            from . import lanes as lanes_module
+            exact = lanes_module.exact()
+            if asked == "lanes" and not exact:
+                warnings.warn("numba vectorises sin and cos with Intel's SVML here: a lane's resolvers and sine "
+                              "inputs may differ in the last bit from its single run", RuntimeWarning, stacklevel=2)
         machines = {}                        # card set -> (its machine, step function, engine)
 
         def machine_for(cards):
@@ -255,7 +263,7 @@ class Machine:
             if key not in machines:
                 m = self if cards is None else self._with_cards(cards)
                 step_fn, ran = m._step_function("interpreter" if asked == "lanes" else asked)
-                if batch_engine(asked, ran, counts[key]) == "lanes":
+                if batch_engine(asked, ran, counts[key], exact) == "lanes":
                     step_fn, ran = None, "lanes"
                 machines[key] = (m, step_fn, ran)
             return machines[key]
@@ -585,19 +593,22 @@ LANES = 32
 LANES_FROM = 4
 
 
-def batch_engine(asked: str, single: str, n: int) -> str:
+def batch_engine(asked: str, single: str, n: int, exact: bool = True) -> str:
     """What runs a card set's ``n`` variants in :meth:`Machine.run_batch` when ``asked`` for an engine, and a
     single run would take ``single``: "lanes", or ``single`` (each variant its own run, on threads).
 
     ``auto`` takes the generated kernel where a run would (it is compiled: it runs a lane faster than the
-    lanes interpreter does), else lanes for :data:`LANES_FROM` variants or more (they compile nothing).
+    lanes interpreter does), else lanes for :data:`LANES_FROM` variants or more (they compile nothing), where
+    a lane is its single run to the bit (``exact``: :func:`arrow_analog.lanes.exact`).
 
     >>> batch_engine("auto", "generated", 100), batch_engine("auto", "interpreter", 100)
     ('generated', 'lanes')
     >>> batch_engine("auto", "interpreter", 2), batch_engine("lanes", "interpreter", 1)
     ('interpreter', 'lanes')
+    >>> batch_engine("auto", "interpreter", 100, exact=False)
+    'interpreter'
     """
-    if asked == "lanes" or (asked == "auto" and single != "generated" and n >= LANES_FROM):
+    if asked == "lanes" or (asked == "auto" and single != "generated" and n >= LANES_FROM and exact):
         return "lanes"
     return single
 

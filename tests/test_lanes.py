@@ -145,6 +145,18 @@ def test_auto_runs_lanes_for_enough_variants_without_the_generated_kernel(every_
     same(few[0], many[-1])
 
 
+def test_where_a_lane_is_not_its_single_run_to_the_bit_auto_runs_no_lanes(every_kind, monkeypatch):
+    """Where numba vectorises sin and cos with Intel's SVML (lanes.exact() is False), auto keeps to single runs
+    and lanes asked for say why they may differ."""
+    from arrow_analog import codegen, kernel, lanes
+    monkeypatch.setattr(lanes, "exact", lambda: False)
+    monkeypatch.setattr(codegen, "choose", lambda k, engine: (kernel.run, "interpreter"))
+    assert {r.engine for r in every_kind.run_batch([{}] * 6, 0.1, engine="auto", threads=1)} == {"interpreter"}
+    with pytest.warns(RuntimeWarning, match="SVML"):
+        out = every_kind.run_batch([{}] * 2, 0.1, engine="lanes", threads=1)
+    assert {r.engine for r in out} == {"lanes"}
+
+
 def test_bad_lanes_refused(every_kind):
     with pytest.raises(SettingError, match="lanes must be"):
         every_kind.run_batch([{}], 0.1, lanes=0)
