@@ -689,9 +689,7 @@ def run(lr, n0, n1, final, t0, dt, halt):
             _records(lr, rp[0], rp[1], rp[2], t + C[j] * dt, commit)
             for ln in range(L):             # a loop that failed in a lane stops it here, as it stops a run
                 if (status[ln] == LOOP_DIVERGED or status[ln] == LOOP_SINGULAR) and lr.lanes.n_at[ln] == -1:
-                    info = lr.lanes.info[ln]
                     _stop(lr, ln, status[ln], n, t)
-                    lr.lanes.info[ln] = info
             n_int = a.integ.shape[0]
             for q in range(n_int + a.servos.shape[0]):     # the integrators', then the servos' derivatives
                 i = a.integ[q] if q < n_int else a.servos[q - n_int]

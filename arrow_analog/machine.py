@@ -282,45 +282,34 @@ class Machine:
             raise SettingError(f"threads must be a whole number >= 1, not {threads}")
         threads = int(threads)
 
-        def kept(result):
-            if reduce is not None and not isinstance(result, BaseException):
-                return reduce(result)
-            return result
+        lanes = int(lanes)
 
-        def lane(item):
-            m, step_fn, plan = item
-            status, n_at = m._drive(plan, step_fn, halt_on_overload, False, None)
-            return [kept(m._finish(plan, status, n_at, False))]
-
-        def lane_group(items):
-            m = items[0][0]
-            return [kept(result) for result in m._drive_lanes([p for _, _, p in items], halt_on_overload)]
-
-        work = []                            # (a function, its items): one call each, in order
-        by_set = {}
-        for item in plans:
-            if item[1] is None:
-                by_set.setdefault(id(item[0]), []).append(item)
+        def call(ks):
+            """The variants ``ks`` (indices into ``plans``): one run of their engine, or lanes of one call."""
+            m, step_fn, plan = plans[ks[0]]
+            if step_fn is None:
+                out = m._drive_lanes([plans[k][2] for k in ks], halt_on_overload)
             else:
-                work.append((lane, item))
-        for group in by_set.values():        # groups of lanes, as even as the threads allow
-            n_groups = max(-(-len(group) // int(lanes)), min(threads, len(group)))
-            size = -(-len(group) // n_groups)
-            work.extend((lane_group, group[k:k + size]) for k in range(0, len(group), size))
-        order = {id(p): k for k, (_, _, p) in enumerate(plans)}
-        results = [None] * len(plans)
+                out = [m._finish(plan, *m._drive(plan, step_fn, halt_on_overload, False, None), False)]
+            return [reduce(r) if reduce is not None and not isinstance(r, BaseException) else r for r in out]
 
-        def place(fn, items, out):
-            for it, res in zip([items] if fn is lane else items, out):
-                results[order[id(it[2])]] = res
-
+        work = [[k] for k, (_, step_fn, _) in enumerate(plans) if step_fn is not None]
+        by_set = {}                          # the lanes' variants, by card set (its machine)
+        for k, (m, step_fn, _) in enumerate(plans):
+            if step_fn is None:
+                by_set.setdefault(id(m), []).append(k)
+        for ks in by_set.values():           # groups of lanes, as even as the threads allow
+            size = -(-len(ks) // max(-(-len(ks) // lanes), min(threads, len(ks))))
+            work.extend(ks[i:i + size] for i in range(0, len(ks), size))
         if threads == 1 or len(work) <= 1:
-            for fn, items in work:
-                place(fn, items, fn(items))
-            return results
-        with concurrent.futures.ThreadPoolExecutor(max_workers=threads) as pool:
-            for (fn, items), out in zip(work, pool.map(lambda w: w[0](w[1]), work)):
-                place(fn, items, out)     # a fault (Ctrl-C) cancels the calls not started
+            outs = [call(ks) for ks in work]
+        else:
+            with concurrent.futures.ThreadPoolExecutor(max_workers=threads) as pool:
+                outs = list(pool.map(call, work))    # a fault (Ctrl-C) cancels the calls not started
+        results = [None] * len(plans)
+        for ks, out in zip(work, outs):
+            for k, r in zip(ks, out):
+                results[k] = r
         return results
 
     def _drive_lanes(self, plans, halt) -> list:

@@ -15,12 +15,12 @@ notebook the figure shows itself, and :func:`save` writes it as a file.
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 
 from .elements import MACHINE_UNIT
+from .resources import write_whole
 
 #: how far past the machine unit a strip chart's axis may reach, V (an overloaded trace shows its excursion)
 CHART_REACH = 1.15 * MACHINE_UNIT
@@ -41,15 +41,7 @@ def save(fig, path, dpi: int = 110) -> Path:
     only when complete, so an interrupted save leaves no half-written file.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.part")
-    try:
-        fig.savefig(tmp, dpi=dpi, format=path.suffix.lstrip(".").lower() or "png")
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    return write_whole(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format=path.suffix.lstrip(".").lower() or "png"))
 
 
 # --------------------------------------------------------------------------- strip charts
@@ -432,20 +424,11 @@ def update_panel(fig, reading: dict) -> None:
 def save_gif(frames, path, fps: float = 10.0) -> Path:
     """Write images (RGB arrays, or PIL images) as an animated GIF, whole or not at all (as :func:`save`)."""
     from PIL import Image
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     images = [f if isinstance(f, Image.Image) else Image.fromarray(np.asarray(f)) for f in frames]
     if not images:
         raise ValueError("no frames to write")
-    tmp = path.with_name(f".{path.name}.part")
-    try:
-        images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
-                       duration=int(round(1000.0 / fps)), loop=0)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    return write_whole(path, lambda tmp: images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
+                                                        duration=int(round(1000.0 / fps)), loop=0))
 
 
 def figure_image(fig, dpi: int = 60) -> np.ndarray:

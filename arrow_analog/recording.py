@@ -23,6 +23,7 @@ import numpy as np
 from .elements import KINDS, MACHINE_UNIT
 from .errors import SettingError
 from .plots import strip_chart_figure
+from .resources import write_whole
 
 #: the suffixes :meth:`Recording.save` writes, and how (no suffix: NPZ, as it always was)
 SAVE_FORMATS = {".csv": "to_csv", ".npz": "to_npz", "": "to_npz"}
@@ -160,14 +161,7 @@ class Recording:
             raise SettingError(f"{path}: not a regular file (a folder or a device); not overwritten")
         if path.exists() and not overwrite:
             raise FileExistsError(f"{path} exists; not overwritten")
-        tmp = path.with_name(f".{path.name}.part")       # whole or not at all: renamed only when written
-        try:
-            getattr(self, SAVE_FORMATS[suffix])(tmp)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
-        return path
+        return write_whole(path, getattr(self, SAVE_FORMATS[suffix]), make_folder=False)   # whole or not at all
 
     def to_csv(self, path) -> None:
         """A header row ``t`` and ``net [V]``, a units row, then one row per sample."""

@@ -13,6 +13,7 @@ True
 """
 from __future__ import annotations
 
+import os
 from importlib import resources
 from pathlib import Path
 
@@ -56,3 +57,20 @@ def data_path(*parts: str) -> Path:
 
 
 __all__ = ["FOLDERS", "data_root", "data_path", "shipped"]
+
+
+def write_whole(path, write, make_folder: bool = True) -> Path:
+    """Write a file whole or not at all: ``write(tmp)`` fills a temporary file beside ``path``
+    (``.NAME.part``), which is renamed over ``path`` only when it is complete, so that an interrupted
+    write leaves no half-written file.  ``make_folder``: make the folder it goes in if need be."""
+    path = Path(path)
+    if make_folder:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.part")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path

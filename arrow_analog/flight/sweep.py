@@ -66,7 +66,7 @@ from ..cards import CardError, load_cards
 from ..errors import LoopError, NonFiniteError, PatchError, Problem, SettingError
 from ..machine import Machine
 from ..netlist import read_yaml
-from ..resources import data_root, shipped
+from ..resources import data_root, shipped, write_whole
 from ..safeyaml import Unreadable, read_text
 from ..signals import signal_problem
 from .modes import ORDER, patch_modes
@@ -734,21 +734,14 @@ def _on_dask(sweep: Sweep, scheduler, finished):
 def write_csv(rows, cols, path) -> Path:
     """The rows as CSV (numbers as Python writes them back exactly; a cell with nothing is empty),
     whole or not at all (a temporary file renamed over ``path``)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.part")
-    try:
+    def write(tmp):
         with open(tmp, "w", newline="", encoding="utf-8") as f:
             w = csv.writer(f)
             w.writerow(cols)
             for row in rows:
                 w.writerow(["" if row.get(c) is None else repr(row[c]) if isinstance(row[c], float)
                             else row[c] for c in cols])
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    return write_whole(path, write)
 
 
 def read_csv(path) -> list:
@@ -780,19 +773,10 @@ def write_parquet(rows, cols, path) -> Path:
     """The rows as Parquet (pyarrow; text columns as strings, the others as numbers), whole or not at all."""
     import pyarrow as pa
     import pyarrow.parquet as pq
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     types = {c: pa.string() if c in TEXT_COLUMNS else pa.int64() if c in ("case", "overloads") else pa.float64()
              for c in cols}
     table = pa.table({c: pa.array([row.get(c) for row in rows], type=types[c]) for c in cols})
-    tmp = path.with_name(f".{path.name}.part")
-    try:
-        pq.write_table(table, tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    return write_whole(path, lambda tmp: pq.write_table(table, tmp))
 
 
 def read_parquet(path) -> list:
