@@ -124,6 +124,7 @@ from . import kernel, program as _program
 from .kernel import DEG, LOOP_CHORD, LOOP_DIVERGED, LOOP_FD, LOOP_SINGULAR, MU, OK, _between, _chord_step, _clip, \
     _factor, _interp, _perturb
 from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
+from .resources import cache_root
 
 #: most calls of record forms in one generated part (a loop's body is never cut)
 PART_CALLS = 60
@@ -911,15 +912,6 @@ def _names(text: str) -> set:
 
 
 # =========================================================================== the cache and the loader
-def cache_root() -> Path:
-    """Where kernels are kept: $ARROW_ANALOG_CACHE, else $XDG_CACHE_HOME/arrow_analog, else ~/.cache/arrow_analog."""
-    env = os.environ.get("ARROW_ANALOG_CACHE")
-    if env:
-        return Path(env)
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    return (Path(xdg) if xdg else Path.home() / ".cache") / "arrow_analog"
-
-
 _MODULES = {}                 # key -> the imported module of a kernel, in this process
 _FAILED = {}                  # key -> why it could not be generated or compiled, in this process
 _BACKGROUND = {}              # key -> the background compiler's Popen

@@ -29,7 +29,7 @@ import networkx as nx
 
 from .elements import BUILTIN_NETS
 from .errors import PatchError, Problem
-from .netlist import Net, Patch
+from .netlist import Patch
 
 
 class UnknownNetError(PatchError):
@@ -238,10 +238,25 @@ def evaluation_order(g: nx.DiGraph) -> list:
     return order
 
 
-def net_of(patch: Patch, name: str) -> Net:
-    """The :class:`Net` of a name, declaring an undeclared driven net as 1 V per V."""
-    net = patch.nets.get(name)
-    if net is None:
-        net = Net(name, name, "V", 1.0, declared=False)
-        patch.nets[name] = net
-    return net
+def derivative_cone(g) -> set:
+    """The algebraic blocks that the integrators' and servos' inputs depend on.
+
+    Between commits a Runge–Kutta stage needs only the state derivatives,
+    so only these blocks are evaluated there.
+
+    >>> from arrow_analog.netlist import loads
+    >>> g = patch_graph(loads('''
+    ... blocks:
+    ...   - {name: I1, kind: integrator, in: {s: 1}, out: x}
+    ...   - {name: A1, kind: summer, in: {x: 1}, out: s}
+    ...   - {name: A2, kind: summer, in: {x: 1}, out: display}
+    ... '''))
+    >>> sorted(derivative_cone(g))
+    ['A1']
+    """
+    h = algebraic_graph(g)
+    cone = set()
+    for n, d in g.nodes(data=True):
+        if d["stateful"]:
+            cone |= nx.ancestors(h, n)
+    return {n for n in cone if not g.nodes[n]["stateful"]}

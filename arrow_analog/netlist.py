@@ -191,6 +191,15 @@ class Patch:
         return Problem(b.file, b.line, b.name, message)
 
 
+def net_of(patch: Patch, name: str) -> Net:
+    """The :class:`Net` of a name, declaring an undeclared driven net as 1 V per V."""
+    net = patch.nets.get(name)
+    if net is None:
+        net = Net(name, name, "V", 1.0, declared=False)
+        patch.nets[name] = net
+    return net
+
+
 # --------------------------------------------------------------------------- YAML with lines and limits
 def read_yaml(path) -> object:
     """A YAML data file (a scenario, say) read as a sheet is: a regular file within the size limit,
@@ -996,5 +1005,5 @@ def _check_options(b: Block, raw, problems):
         problems.append(Problem(b.file, b.line, b.name, message))
 
 
-__all__ = ["Problem", "PatchError", "Net", "Block", "Patch", "load_patch", "loads", "build_patch",
+__all__ = ["Problem", "PatchError", "Net", "Block", "Patch", "net_of", "load_patch", "loads", "build_patch",
            "LinedSafeLoader", "MACHINE_UNIT", "MAX_SHEETS", "MAX_BLOCKS", "MAX_PATCH_NODES", "MAX_NAME"]

@@ -50,18 +50,19 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import hashlib
+import json
 import math
 from collections import namedtuple
 from dataclasses import dataclass
 
-import networkx as nx
 import numpy as np
 
 from . import elements as E
 from .cards import load_cards
 from .errors import PatchError, Problem, SettingError
-from .graph import algebraic_graph, evaluation_order, net_of, patch_graph, validate
-from .netlist import Patch
+from .netlist import Patch, net_of
+from .resources import cache_root, write_whole
 
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
@@ -260,13 +261,11 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
     says: its record inputs in port order, its parameters and derived slots,
     its table, its ``aux`` words and its states.
     """
-    g = patch_graph(patch)
-    validate(g)
+    order, cone = settled(patch)
     overlay = dict(inputs or {})
     _check_overlay(patch, overlay)
     if cards is None and any("card" in b.options for b in patch.blocks.values()):
         cards = load_cards(patch.card_set or "cg29")
-    order = evaluation_order(g)
 
     # nets: built-ins first, then every other net in name order
     for b in patch.blocks.values():
@@ -318,6 +317,7 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
     # the patch program: one record per block in the order they settle;
     # stateful blocks are set from their state, not evaluated
     code, gains, tears, lt0, loops, order_names = [], [], [], [0], [], []
+    stateful = {n for n, b in patch.blocks.items() if b.kind.holds_state(b)}
 
     def emit(i):
         """Append block i's record (header, then its input nets) and its summing gains to ``gains``."""
@@ -347,7 +347,7 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
                         emit(block_index[n])
                     code.extend(loop_record(LOOP_CLOSE, j))
                 j += 1
-            elif not g.nodes[item]["stateful"] and keep(item):
+            elif item not in stateful and keep(item):
                 emit(block_index[item])
         return (pc0, len(code), pf0)
 
@@ -358,10 +358,9 @@ def compile_patch(patch: Patch, cards=None, inputs: dict | None = None) -> Progr
             lt0.append(len(tears))
             loops.append((names, tear_names))
             order_names.append(("loop", names, tear_names))
-        elif not g.nodes[item]["stateful"]:
+        elif item not in stateful:
             order_names.append(item)
     commit_run = emit_program(lambda name: True)
-    cone = derivative_cone(g)
     stage_run = emit_program(lambda name: name in cone)
 
     # the overload latch's blocks, and what it watches in each (elements.OVERLOADS)
@@ -421,26 +420,87 @@ def _check_overlay(patch: Patch, overlay: dict) -> None:
         raise PatchError(problems)
 
 
-def derivative_cone(g) -> set:
-    """The algebraic blocks that the integrators' and servos' inputs depend on.
+# --------------------------------------------------------------------------- the graph passes, settled once
+def settled(patch: Patch) -> tuple:
+    """The graph passes' verdict on a patch's structure: ``(order, cone)``, or :class:`PatchError`.
 
-    Between commits a Runge–Kutta stage needs only the state derivatives,
-    so only these blocks are evaluated there.
+    The passes (:func:`arrow_analog.graph.validate`, then
+    :func:`~arrow_analog.graph.evaluation_order` and
+    :func:`~arrow_analog.graph.derivative_cone`) read only the structure: the
+    blocks in order, their kinds, the nets they read and drive (with the
+    summing gains), their shafts, and the patch's net names.  A structure that
+    passed them once is kept in the cache (:func:`structure_key`, a JSON file
+    under :func:`arrow_analog.resources.cache_root`), so that a patch loaded
+    again settles without building the networkx graph -- or importing
+    networkx, a third of a small run's start-up.  A patch with problems is
+    never kept: its passes run, and raise, every time.  An unreadable or
+    inconsistent cache entry is ignored, and the passes run.
+    """
+    key = structure_key(patch)
+    path = cache_root() / "settled" / f"{key[:40]}.json"
+    kept = _read_settled(path, key, patch)
+    if kept is not None:
+        return kept
+    from .graph import derivative_cone, evaluation_order, patch_graph, validate
+    g = patch_graph(patch)
+    validate(g)
+    order, cone = evaluation_order(g), derivative_cone(g)
+    text = json.dumps({"key": key, "order": order, "cone": sorted(cone)})
+    try:
+        write_whole(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    except OSError:                     # no cache to write in (read-only, full): the passes run next time too
+        pass
+    return order, cone
+
+
+def _read_settled(path, key: str, patch: Patch):
+    """A kept ``(order, cone)`` for ``key``, if it is there, whole, and of this patch's blocks; else None."""
+    try:
+        kept = json.loads(path.read_text(encoding="utf-8"))
+        if kept["key"] != key:
+            return None
+        order = [item if isinstance(item, str) else ("loop", list(item[1]), list(item[2]))
+                 for item in kept["order"]]
+        cone = set(kept["cone"])
+    except (OSError, ValueError, KeyError, TypeError, IndexError):
+        return None
+    names = [n for item in order for n in ([item] if isinstance(item, str) else item[1])]
+    if sorted(names) != sorted(patch.blocks) or not cone <= set(patch.blocks) or \
+            not all(isinstance(n, str) for n in names):
+        return None
+    return order, cone
+
+
+_PASSES_CODE = None
+
+
+def structure_key(patch: Patch) -> str:
+    """A hash of what the graph passes read of a patch, and of the code that reads it.
+
+    Equal for two patches exactly when the passes must give them the same
+    verdict: a pot setting, an IC or an input's signal does not change it;
+    a block, a wire, a summing gain or a net's name does.
 
     >>> from arrow_analog.netlist import loads
-    >>> from arrow_analog.graph import patch_graph
-    >>> g = patch_graph(loads('''
-    ... blocks:
-    ...   - {name: I1, kind: integrator, in: {s: 1}, out: x}
-    ...   - {name: A1, kind: summer, in: {x: 1}, out: s}
-    ...   - {name: A2, kind: summer, in: {x: 1}, out: display}
-    ... '''))
-    >>> sorted(derivative_cone(g))
-    ['A1']
+    >>> a = loads("blocks: [{name: I1, kind: integrator, in: {x: -1}, out: x, ic: 1}]")
+    >>> b = loads("blocks: [{name: I1, kind: integrator, in: {x: -1}, out: x, ic: 2}]")
+    >>> c = loads("blocks: [{name: I1, kind: integrator, in: {x: -2}, out: x, ic: 1}]")
+    >>> structure_key(a) == structure_key(b), structure_key(a) == structure_key(c)
+    (True, False)
     """
-    h = algebraic_graph(g)
-    cone = set()
-    for n, d in g.nodes(data=True):
-        if d["stateful"]:
-            cone |= nx.ancestors(h, n)
-    return {n for n in cone if not g.nodes[n]["stateful"]}
+    global _PASSES_CODE
+    if _PASSES_CODE is None:
+        from pathlib import Path
+        from . import __version__
+        h = hashlib.sha256(__version__.encode())
+        for name in ("graph.py", "elements.py", "netlist.py", "program.py"):
+            h.update((Path(__file__).parent / name).read_bytes())
+        _PASSES_CODE = h.digest()
+    h = hashlib.sha256(_PASSES_CODE)
+    for b in patch.blocks.values():
+        k = b.kind
+        h.update(repr((b.name, k.name, k.opcode, k.high_gain, k.holds_state(b), list(b.outs.items()),
+                       [(port, list(terms)) for port, terms in b.sums.items()], list(b.nets.items()),
+                       b.servo)).encode())
+    h.update(repr(sorted(patch.nets)).encode())
+    return h.hexdigest()

@@ -56,7 +56,17 @@ def data_path(*parts: str) -> Path:
     return data_root().joinpath(*parts)
 
 
-__all__ = ["FOLDERS", "data_root", "data_path", "shipped"]
+def cache_root() -> Path:
+    """Where compiled work is kept between runs (generated kernels, settled patch structures):
+    $ARROW_ANALOG_CACHE, else $XDG_CACHE_HOME/arrow_analog, else ~/.cache/arrow_analog."""
+    env = os.environ.get("ARROW_ANALOG_CACHE")
+    if env:
+        return Path(env)
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    return (Path(xdg) if xdg else Path.home() / ".cache") / "arrow_analog"
+
+
+__all__ = ["FOLDERS", "cache_root", "data_root", "data_path", "shipped", "write_whole"]
 
 
 def write_whole(path, write, make_folder: bool = True) -> Path:

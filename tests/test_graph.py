@@ -6,10 +6,9 @@ import arrow_analog
 from arrow_analog.bench import synthetic_sheet
 from arrow_analog.graph import (AlgebraicLoopError, DoubleDriveError, OpenInputError, ServoError,
                                 UnknownNetError, algebraic_loops, check_algebraic_loops,
-                                check_highgain_in_loop, check_nets, check_servos, evaluation_order,
-                                patch_graph, validate)
+                                check_highgain_in_loop, check_nets, check_servos, derivative_cone,
+                                evaluation_order, patch_graph, validate)
 from arrow_analog.netlist import PatchError, build_patch, loads
-from arrow_analog.program import derivative_cone
 
 
 def problems(text):

@@ -169,3 +169,80 @@ blocks:
 def test_opcodes_are_distinct_and_fit_a_record_byte():
     ops = [k.opcode for k in E.KINDS.values()]
     assert len(set(ops)) == len(ops) and max(ops) < LOOP_OPEN < LOOP_CLOSE <= 255
+
+
+# --------------------------------------------------------------------------- the graph passes, settled once
+SETTLED_CASES = ["oscillator", "decay", "division", "card_sweep", "bang_bang", "overload"]
+
+
+def _passes(patch):
+    from arrow_analog.graph import derivative_cone, evaluation_order, patch_graph, validate
+    g = patch_graph(patch)
+    validate(g)
+    return evaluation_order(g), derivative_cone(g)
+
+
+@pytest.mark.parametrize("name", SETTLED_CASES + ["arrow"])
+def test_a_settled_structure_is_kept_and_read_back_as_the_passes_give_it(tmp_path, monkeypatch, name):
+    from arrow_analog import graph, program
+    from arrow_analog.netlist import load_patch
+    from arrow_analog.resources import data_path
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
+    path = data_path("patches", "arrow") if name == "arrow" else data_path("examples", f"{name}.yaml")
+    patch = load_patch(path)
+    answer = _passes(patch)
+    assert program.settled(patch) == answer                      # the passes run, and their verdict is kept
+    assert len(list((tmp_path / "settled").glob("*.json"))) == 1
+    monkeypatch.setattr(graph, "patch_graph", lambda p: pytest.fail("the graph was built for a kept structure"))
+    assert program.settled(load_patch(path)) == answer           # read back: the same order, loops and cone
+    a, b = compile_patch(load_patch(path)), compile_patch(load_patch(path))
+    assert np.array_equal(a.arrays.code, b.arrays.code) and a.order_names == b.order_names
+
+
+def test_a_settled_structure_is_a_patchs_wiring_not_its_settings(tmp_path, monkeypatch):
+    from arrow_analog import program
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
+    base = loads(PATCH)
+    program.settled(base)
+    assert program.structure_key(loads(PATCH.replace("k: 0.3", "k: 0.7").replace("ic: 7", "ic: -3"))) == \
+        program.structure_key(base)
+    rewired = loads(PATCH.replace("in: {kx: 1, yz: 1}, out: z", "in: {kx: 1, yz: 1, x: 1}, out: z"))
+    regained = loads(PATCH.replace("in: {x: 2, +ref: {R: 4}}", "in: {x: 3, +ref: {R: 4}}"))
+    renamed = loads(PATCH.replace("out: shown", "out: seen"))
+    keys = {program.structure_key(p) for p in (base, rewired, regained, renamed)}
+    assert len(keys) == 4
+    assert program.settled(rewired) == _passes(rewired)
+
+
+def test_a_damaged_or_foreign_cache_entry_is_ignored_and_mended(tmp_path, monkeypatch):
+    from arrow_analog import program
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
+    patch = loads(PATCH)
+    answer = _passes(patch)
+    program.settled(patch)
+    [entry] = (tmp_path / "settled").glob("*.json")
+    good = entry.read_text()
+    for bad in ("", "{not json", '{"key": "x", "order": [], "cone": []}',
+                good.replace('"I1"', '"ZZ"'), good.replace('"order": [', '"order": [7, ')):
+        entry.write_text(bad)
+        assert program.settled(loads(PATCH)) == answer
+        assert entry.read_text() == good                            # written again by the passes
+
+
+def test_a_patch_with_problems_is_never_kept_and_fails_every_time(tmp_path, monkeypatch):
+    from arrow_analog import program
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
+    bad = PATCH.replace("in: {kx: 1}, out: sh}", "in: {kx: 1, nowhere: 1}, out: sh}")
+    for _ in range(2):
+        with pytest.raises(PatchError, match="unknown net 'nowhere'"):
+            compile_patch(loads(bad))
+    assert not list(tmp_path.rglob("*.json"))
+
+
+def test_a_cache_that_cannot_be_written_costs_only_the_passes(tmp_path, monkeypatch):
+    from arrow_analog import program
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(blocker / "cache"))
+    patch = loads(PATCH)
+    assert program.settled(patch) == _passes(patch)

@@ -17,9 +17,9 @@ EXAMPLES = ROOT / "examples"
 HEAVY = ("numba", "scipy", "matplotlib")
 
 
-def _python(script: str, *args) -> str:
+def _python(script: str, *args, env=None) -> str:
     return subprocess.run([sys.executable, "-c", script, *args], capture_output=True, text=True, check=True,
-                          cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout
+                          cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT), **(env or {})}).stdout
 
 
 # --------------------------------------------------------------------------- which engine "auto" takes
@@ -70,6 +70,19 @@ def test_a_small_run_of_the_command_loads_no_numba_scipy_or_matplotlib(tmp_path)
     assert out.splitlines()[-1] == "loaded [] 0"
     assert "60.6531" in out                                      # x(1 s) = 100 e^-0.5
     assert (tmp_path / "d.csv").read_text().count("\n") == 1003  # names, units and 1,001 rows
+
+
+def test_a_patch_loaded_again_settles_without_networkx(tmp_path):
+    """The first load runs the graph passes (networkx) and keeps their verdict; a second process reads it."""
+    script = ("import sys\n"
+              "from arrow_analog.cli import main\n"
+              "code = main(sys.argv[1:])\n"
+              "print('\\nnetworkx', 'networkx' in sys.modules, code)\n")
+    env = {"ARROW_ANALOG_CACHE": str(tmp_path / "cache")}
+    runs = [_python(script, "run", "examples/decay.yaml", "--t-end", "1", "--out", str(tmp_path / f"d{k}.csv"),
+                    env=env) for k in range(2)]
+    assert [r.splitlines()[-1] for r in runs] == ["networkx True 0", "networkx False 0"]
+    assert (tmp_path / "d0.csv").read_bytes() == (tmp_path / "d1.csv").read_bytes()
 
 
 def test_the_oracle_path_is_the_interpreter_bit_for_bit_on_the_examples(tmp_path):
