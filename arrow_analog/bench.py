@@ -218,17 +218,22 @@ def batch_lines(scenario, flights: int, single: int, t_end: float = 60.0) -> flo
     """Print flights/s of ``flights`` Arrow flights in one :meth:`Machine.run_batch`, on each of its batch engines
     (the lanes interpreter; the generated kernel, a run a flight on threads), and of ``single`` flights flown
     one after another through :func:`~arrow_analog.flight.scenario.fly` (the trim, the patch compiled with the
-    flight's inputs, the run), with the CPU seconds a flight; the ratios.  The generated kernel is compiled
-    first, untimed; the single flights run on it and on the interpreter (the way a flight was flown before
-    issue 10).  Every flight is ``t_end`` s of the scenario with its own elevator doublet; a batch keeps each
-    flight's peaks (``reduce="peaks"``) of the scenario's recorded nets, which each single flight must equal.
+    flight's inputs, the run), with the CPU seconds a flight; the ratios.  The generated kernel and the lanes
+    kernel are compiled (or loaded) first, untimed; the single flights run on the generated kernel and on
+    the interpreter (the way a flight was flown before issue 10).  Every flight is ``t_end`` s of the scenario
+    with its own elevator doublet; a batch keeps each flight's peaks (``reduce="peaks"``) of the scenario's recorded nets, which each single flight must equal.
     Returns the best batch's flights/s over the single flights' on the generated kernel."""
     import dataclasses
     from .flight.arrow import control_inputs
     from .flight.scenario import fly, load_scenario, set_up
     sc = dataclasses.replace(load_scenario(scenario), t_end=float(t_end))
     signals = _doublets(max(flights, single))
-    set_up(sc)[0].run(0.0, dt=sc.dt, record=sc.record[:1], engine="generated", progress=False)   # compiled, untimed
+    m0 = set_up(sc)[0]
+    m0.run(0.0, dt=sc.dt, record=sc.record[:1], engine="generated", progress=False)   # compiled, untimed
+    t0, c0 = time.perf_counter(), time.process_time()
+    m0.run_batch([{}, {}], sc.dt, dt=sc.dt, record=sc.record[:1], engine="lanes")      # likewise the lanes kernel
+    print(f"the lanes kernel, compiled once per installation (or loaded from its cache), untimed below: "
+          f"{time.perf_counter() - t0:.1f} s ({time.process_time() - c0:.1f} s CPU) in this run")
     batches, peaks = {}, None
     for engine in ("lanes", "generated"):
         t0, c0 = time.perf_counter(), time.process_time()
