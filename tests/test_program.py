@@ -233,9 +233,10 @@ def test_a_patch_with_problems_is_never_kept_and_fails_every_time(tmp_path, monk
     from arrow_analog import program
     monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
     bad = PATCH.replace("in: {kx: 1}, out: sh}", "in: {kx: 1, nowhere: 1}, out: sh}")
-    for _ in range(2):
+    patch = loads(bad)                                           # the loader finds nothing wrong: the passes do
+    for settle in (program.settled, program.settled, compile_patch):
         with pytest.raises(PatchError, match="unknown net 'nowhere'"):
-            compile_patch(loads(bad))
+            settle(patch)
     assert not list(tmp_path.rglob("*.json"))
 
 

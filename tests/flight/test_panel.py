@@ -1,11 +1,8 @@
 """The instrument panel drawn from a recording's display nets, and the commands of issue 8:
 ``panel``, ``run --dampers``, ``modes`` side by side and ``--compare-equations``."""
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from arrow_analog import cli
 from arrow_analog.cli import main
 from arrow_analog.flight.arrow import PATCH
 from arrow_analog.flight.panel import (DISPLAY_NETS, INSTRUMENT_NETS, PanelError, load_recording, panel_at, panel_gif,
