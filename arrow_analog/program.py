@@ -51,7 +51,6 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import hashlib
-import json
 import math
 from collections import namedtuple
 from dataclasses import dataclass
@@ -59,10 +58,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import elements as E
+from . import resources
 from .cards import load_cards
 from .errors import PatchError, Problem, SettingError
 from .netlist import Patch, net_of
-from .resources import cache_root, write_whole
 
 Arrays = namedtuple("Arrays", [
     "op", "out", "in0", "in1", "p0", "st", "aux", "aux2",
@@ -437,36 +436,28 @@ def settled(patch: Patch) -> tuple:
     inconsistent cache entry is ignored, and the passes run.
     """
     key = structure_key(patch)
-    path = cache_root() / "settled" / f"{key[:40]}.json"
-    kept = _read_settled(path, key, patch)
+    kept = _settled_of(resources.kept("settled", key), patch)
     if kept is not None:
         return kept
     from .graph import derivative_cone, evaluation_order, patch_graph, validate
     g = patch_graph(patch)
     validate(g)
     order, cone = evaluation_order(g), derivative_cone(g)
-    text = json.dumps({"key": key, "order": order, "cone": sorted(cone)})
-    try:
-        write_whole(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
-    except OSError:                     # no cache to write in (read-only, full): the passes run next time too
-        pass
+    resources.keep("settled", key, {"order": order, "cone": sorted(cone)})
     return order, cone
 
 
-def _read_settled(path, key: str, patch: Patch):
-    """A kept ``(order, cone)`` for ``key``, if it is there, whole, and of this patch's blocks; else None."""
+def _settled_of(kept, patch: Patch):
+    """A kept ``{"order", "cone"}`` as ``(order, cone)``, if it is whole and of this patch's blocks; else None."""
     try:
-        kept = json.loads(path.read_text(encoding="utf-8"))
-        if kept["key"] != key:
-            return None
         order = [item if isinstance(item, str) else ("loop", list(item[1]), list(item[2]))
                  for item in kept["order"]]
         cone = set(kept["cone"])
-    except (OSError, ValueError, KeyError, TypeError, IndexError):
+    except (KeyError, TypeError, IndexError):
         return None
     names = [n for item in order for n in ([item] if isinstance(item, str) else item[1])]
-    if sorted(names) != sorted(patch.blocks) or not cone <= set(patch.blocks) or \
-            not all(isinstance(n, str) for n in names):
+    if not all(isinstance(n, str) for n in names) or sorted(names) != sorted(patch.blocks) or \
+            not cone <= set(patch.blocks):
         return None
     return order, cone
 

@@ -13,6 +13,7 @@ True
 """
 from __future__ import annotations
 
+import json
 import os
 from importlib import resources
 from pathlib import Path
@@ -66,7 +67,27 @@ def cache_root() -> Path:
     return (Path(xdg) if xdg else Path.home() / ".cache") / "arrow_analog"
 
 
-__all__ = ["FOLDERS", "cache_root", "data_root", "data_path", "shipped", "write_whole"]
+def kept(folder: str, key: str):
+    """What :func:`keep` kept in the cache's ``folder`` under ``key`` (JSON data), or None: nothing there, a
+    file that cannot be read or parsed, or another key's."""
+    try:
+        entry = json.loads((cache_root() / folder / f"{key[:40]}.json").read_text(encoding="utf-8"))
+        return entry["value"] if isinstance(entry, dict) and entry.get("key") == key else None
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def keep(folder: str, key: str, value) -> None:
+    """Keep ``value`` (JSON data) in the cache's ``folder`` under ``key`` (a hex digest), written whole or not at
+    all.  A cache that cannot be written (read-only, full) is passed over: what it would have saved is done again."""
+    text = json.dumps({"key": key, "value": value})
+    try:
+        write_whole(cache_root() / folder / f"{key[:40]}.json", lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    except OSError:
+        pass
+
+
+__all__ = ["FOLDERS", "cache_root", "keep", "kept", "data_root", "data_path", "shipped", "write_whole"]
 
 
 def write_whole(path, write, make_folder: bool = True) -> Path:

@@ -85,6 +85,16 @@ def test_a_patch_loaded_again_settles_without_networkx(tmp_path):
     assert (tmp_path / "d0.csv").read_bytes() == (tmp_path / "d1.csv").read_bytes()
 
 
+def test_a_trim_asked_again_in_another_process_needs_no_scipy(tmp_path):
+    script = ("import sys\n"
+              "from arrow_analog.flight.trim import trim\n"
+              "tr = trim(0.9, 30000)\n"
+              "print(repr((tr.alpha, tr.de, tr.pla, tr.theta)), 'scipy' in sys.modules)\n")
+    env = {"ARROW_ANALOG_CACHE": str(tmp_path / "cache")}
+    first, again = (_python(script, env=env).split(") ") for _ in range(2))
+    assert first[1].strip() == "True" and again[1].strip() == "False" and first[0] == again[0]
+
+
 def test_the_oracle_path_is_the_interpreter_bit_for_bit_on_the_examples(tmp_path):
     """``auto`` in a fresh process runs each example's small run on the oracle; the same run on the interpreter here."""
     names = ["oscillator", "decay", "division", "card_sweep", "bang_bang", "overload"]

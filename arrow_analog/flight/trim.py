@@ -12,15 +12,21 @@ M 0 is outside the trim's range 0 < M ≤ 2.5: level flight needs airspeed, and 
 """
 from __future__ import annotations
 
+import hashlib
 import math
+import pickle
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from .. import resources
 from ..errors import AnalogError
 from . import aircraft as ac
 from .reference import GROUND, Controls, Reference
 
+#: the largest residual (V'/10, α', q', h'/10) of a trim the solver's root is taken as
+TRIMMED = 1e-8
 ALPHA_MAX = 25.0       # deg: beyond it the cards (linear in α) are no longer the aircraft
 #: Mach and altitude (ft) as far as the cards' tables go (cg29: every Mach card 0-2.5, every altitude card
 #: 0-80,000 ft); beyond them a card holds its end value, which is not the aircraft.  Level flight needs
@@ -121,8 +127,6 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
     ``guess`` is (α, δe, thrust in 1000 lb, θ) to start from (a neighbouring trim).
     A condition off the cards' tables (:func:`condition_problem`) is a :class:`NoTrim`.
     """
-    from scipy.optimize import fsolve
-
     check_condition(mach, h)
     ref = ref or Reference()
     inv_a, _, _ = ref.atmosphere(h)
@@ -133,11 +137,19 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
         d = ref.derivatives([V, alpha, 0.0, 0.0, 0.0, 0.0, 0.0, theta, 0.0, h], Controls(de, thrust=thrust * 1000.0))
         return [d[0] / 10.0, d[1], d[4], d[9] / 10.0]
 
-    z, _info, ier, msg = fsolve(residual, guess or [3.0, 0.0, 5.0, 3.0], full_output=True, xtol=1e-13)
-    alpha, de, thrust, theta = (float(v) for v in z)
     where = f"no level-flight trim at M {mach:g}, {h:,.0f} ft"
-    if ier != 1 or np.max(np.abs(residual(z))) > 1e-8:
-        raise NoTrim(f"{where}: the solver did not converge ({' '.join(msg.split())})")
+    start = list(guess or [3.0, 0.0, 5.0, 3.0])
+    key = root_key(mach, h, start, ref)
+    z = resources.kept("trims", key) if key else None
+    if not (isinstance(z, list) and len(z) == 4 and all(isinstance(v, float) for v in z)
+            and np.max(np.abs(residual(z))) <= TRIMMED):
+        from scipy.optimize import fsolve
+        z, _info, ier, msg = fsolve(residual, start, full_output=True, xtol=1e-13)
+        if ier != 1 or np.max(np.abs(residual(z))) > TRIMMED:
+            raise NoTrim(f"{where}: the solver did not converge ({' '.join(msg.split())})")
+        if key:
+            resources.keep("trims", key, [float(v) for v in z])
+    alpha, de, thrust, theta = (float(v) for v in z)
     if abs(alpha) > ALPHA_MAX:
         raise NoTrim(f"{where}: it needs α = {alpha:.1f}°, beyond the cards' {ALPHA_MAX:g}°",
                      thrust * 1000.0, alpha)
@@ -154,6 +166,43 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
     out = ref.outputs([V, alpha, 0.0, 0.0, 0.0, 0.0, 0.0, theta, 0.0, h], Controls(de, pla))
     return Trim(mach=mach, h=h, V=V, alpha=alpha, de=de, pla=pla, theta=theta, thrust=out["T"],
                 drag=out["CD"] * out["q_dyn"] * ac.S, CL=out["CL"])
+
+
+_ROOT_CODE = None
+
+
+def root_key(mach, h, start, ref: Reference) -> str | None:
+    """A hash of everything a trim's root depends on: the condition, the solver's start, the reference (its
+    cards, equations, thrust reading, high incidence, runway, dampers: all it holds), the code of the
+    reference and the trim, and the numpy and scipy that solve it.
+
+    :func:`trim` keeps the root ``fsolve`` finds under this key (in the cache's ``trims`` folder), so that
+    the same trim asked again, in this process or another, is the same root to the bit without importing
+    scipy (a quarter of the default job's start-up).  A root read back is used only while its residual
+    is within :data:`TRIMMED`.  None for a reference that cannot be pickled (its trims are solved each time).
+    """
+    global _ROOT_CODE
+    if _ROOT_CODE is None:
+        from importlib.metadata import PackageNotFoundError, version
+        from .. import __version__
+        h_ = hashlib.sha256(__version__.encode())
+        here = Path(__file__).resolve().parent
+        for f in sorted(here.glob("*.py")) + [here.parent / "cards.py"]:
+            h_.update(f.read_bytes())
+        for package in ("numpy", "scipy"):
+            try:
+                h_.update(f"{package} {version(package)}".encode())
+            except PackageNotFoundError:
+                h_.update(f"{package} ?".encode())
+        _ROOT_CODE = h_.digest()
+    held = {k: sorted(v) if isinstance(v, (set, frozenset)) else v for k, v in vars(ref).items() if k != "_read"}
+    h_ = hashlib.sha256(_ROOT_CODE)
+    h_.update(repr((float(mach), float(h), [float(v) for v in start])).encode())
+    try:
+        h_.update(pickle.dumps(held, protocol=4))
+    except Exception:                   # a reference holding what cannot be pickled: its trims are not kept
+        return None
+    return h_.hexdigest()
 
 
 def ground_trim(mach: float = 0.0, ref: Reference | None = None) -> Trim:

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from arrow_analog.flight import aircraft as ac
-from arrow_analog.flight.trim import ALT_RANGE, MACH_RANGE, NoTrim, condition_problem, trim
+from arrow_analog.flight.reference import Reference
+from arrow_analog.flight.trim import ALT_RANGE, MACH_RANGE, NoTrim, condition_problem, root_key, trim
 
 
 def test_trim_m09_30000ft_is_the_reports_sanity_check(ref, trim_09):
@@ -46,3 +47,56 @@ def test_the_ranges_are_the_cards_tables_and_their_ends_are_inside(ref):
     for mach, h in ((2.5, 0.0), (1e-6, 80000.0), (0.9, 0)):
         assert condition_problem(mach, h) is None
     assert trim(0.9, 0, ref).h == 0                         # sea level itself trims
+
+
+# --------------------------------------------------------------------------- the root kept
+def _solved_afresh(monkeypatch, tmp_path, *args, **kw):
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path / "afresh"))
+    return trim(*args, **kw)
+
+
+@pytest.mark.parametrize("mach, h, guess", [(0.9, 30000, None), (1.5, 50000, None), (2.0, 60000, None),
+                                            (0.9, 30000, [2.0, 1.0, 4.0, 2.0])])
+def test_a_kept_root_is_the_solvers_root_to_the_bit_and_needs_no_solver(tmp_path, monkeypatch, ref, mach, h, guess):
+    import scipy.optimize
+    afresh = _solved_afresh(monkeypatch, tmp_path, mach, h, ref, guess=guess)
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path / "kept"))
+    first = trim(mach, h, ref, guess=guess)                  # solved, and its root kept
+    monkeypatch.setattr(scipy.optimize, "fsolve", lambda *a, **k: pytest.fail("solved again"))
+    again = trim(mach, h, Reference(), guess=guess)          # another reference of the same cards and settings
+    assert first == afresh and again == afresh               # every field of the dataclass, exactly
+    assert np.max(np.abs(ref.derivatives(again.state, again.controls))) < 1e-7
+
+
+def test_a_root_is_kept_for_its_reference_and_start_only(ref):
+    R = Reference
+    base = root_key(0.9, 30000, [3.0, 0.0, 5.0, 3.0], ref)
+    assert root_key(0.9, 30000, [3.0, 0.0, 5.0, 3.0], R()) == base
+    others = [root_key(0.9, 30000, [3.0, 0.0, 5.0, 2.0], ref), root_key(0.9, 30001, [3.0, 0.0, 5.0, 3.0], ref),
+              root_key(0.9, 30000, [3.0, 0.0, 5.0, 3.0], R(thrust="corrected")),
+              root_key(0.9, 30000, [3.0, 0.0, 5.0, 3.0], R(equations="full")),
+              root_key(0.9, 30000, [3.0, 0.0, 5.0, 3.0], R(dampers=("pitch",)))]
+    assert len({base, *others}) == 6
+
+
+@pytest.mark.parametrize("bad", ["", "[", '{"key": "KEY", "value": [1.0, 2.0]}', '{"key": "KEY", "value": "x"}',
+                                 '{"key": "KEY", "value": [3.0, 0.0, 5.0, 3.0]}'])
+def test_a_damaged_or_wrong_kept_root_is_solved_again(tmp_path, monkeypatch, ref, bad):
+    afresh = _solved_afresh(monkeypatch, tmp_path, 0.9, 30000, ref)
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path / "kept"))
+    key = root_key(0.9, 30000, [3.0, 0.0, 5.0, 3.0], ref)
+    (tmp_path / "kept" / "trims").mkdir(parents=True)
+    entry = tmp_path / "kept" / "trims" / f"{key[:40]}.json"
+    entry.write_text(bad.replace("KEY", key))                 # the last: whole, but not a trim (its residual)
+    assert trim(0.9, 30000, ref) == afresh
+    assert trim(0.9, 30000, ref) == afresh                    # mended: read back now
+
+
+def test_no_trim_from_a_kept_root_says_what_the_solved_one_said(tmp_path, monkeypatch, ref):
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
+    said = []
+    for _ in range(2):
+        with pytest.raises(NoTrim, match="thrust") as e:
+            trim(2.4, 75000, ref)
+        said.append(str(e.value))
+    assert said[0] == said[1]
