@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import resources
+from .. import __version__, resources
 from ..errors import AnalogError
 from . import aircraft as ac
 from .reference import GROUND, Controls, Reference
@@ -184,7 +184,6 @@ def root_key(mach, h, start, ref: Reference) -> str | None:
     global _ROOT_CODE
     if _ROOT_CODE is None:
         from importlib.metadata import PackageNotFoundError, version
-        from .. import __version__
         h_ = hashlib.sha256(__version__.encode())
         here = Path(__file__).resolve().parent
         for f in sorted(here.glob("*.py")) + [here.parent / "cards.py"]:
