@@ -77,12 +77,22 @@ def kept(folder: str, key: str):
         return None
 
 
+#: the most entries :func:`keep` leaves in one of the cache's folders; past it, the older half goes
+KEEP_MOST = 1000
+
+
 def keep(folder: str, key: str, value) -> None:
     """Keep ``value`` (JSON data) in the cache's ``folder`` under ``key`` (a hex digest), written whole or not at
-    all.  A cache that cannot be written (read-only, full) is passed over: what it would have saved is done again."""
+    all.  A cache that cannot be written (read-only, full) is passed over: what it would have saved is done again.
+    A folder that grows past :data:`KEEP_MOST` entries loses the older half (by when they were written)."""
     text = json.dumps({"key": key, "value": value})
+    where = cache_root() / folder
     try:
-        write_whole(cache_root() / folder / f"{key[:40]}.json", lambda tmp: tmp.write_text(text, encoding="utf-8"))
+        write_whole(where / f"{key[:40]}.json", lambda tmp: tmp.write_text(text, encoding="utf-8"))
+        entries = list(where.glob("*.json"))
+        if len(entries) > KEEP_MOST:
+            for old in sorted(entries, key=lambda f: f.stat().st_mtime_ns)[:len(entries) // 2]:
+                old.unlink(missing_ok=True)
     except OSError:
         pass
 

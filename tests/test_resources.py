@@ -44,3 +44,33 @@ def test_anything_else_is_not_shipped(name):
 def test_only_the_shipped_folders_are_served():
     with pytest.raises(ValueError, match="shipped data lives in cards, patches, examples"):
         data_path("..", "secrets")
+
+
+# --------------------------------------------------------------------------- the cache's small entries
+def test_kept_gives_back_what_keep_kept_for_its_key_only(tmp_path, monkeypatch):
+    from arrow_analog.resources import keep, kept
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path))
+    key, other = "ab" * 32, "ab" * 20 + "cd" * 12            # the same first 40 characters: the same file
+    assert kept("things", key) is None
+    keep("things", key, {"order": ["P1", ["loop", ["A"], ["A"]]], "x": 0.1 + 0.2})
+    assert kept("things", key) == {"order": ["P1", ["loop", ["A"], ["A"]]], "x": 0.30000000000000004}
+    assert kept("things", other) is None                       # another key's entry is not given out
+    (tmp_path / "things" / f"{key[:40]}.json").write_text('{"key": "')
+    assert kept("things", key) is None
+    assert not [f for f in (tmp_path / "things").iterdir() if f.name.startswith(".")]   # no part-written file
+
+
+def test_keep_passes_over_a_cache_it_cannot_write_and_prunes_a_full_folder(tmp_path, monkeypatch):
+    import os
+    from arrow_analog import resources
+    (tmp_path / "file").write_text("")
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path / "file" / "cache"))
+    resources.keep("things", "00" * 32, 1)                     # a file where the folder would be: nothing raised
+    monkeypatch.setenv("ARROW_ANALOG_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(resources, "KEEP_MOST", 10)
+    for i in range(11):
+        resources.keep("things", f"{i:040x}" + "0" * 24, i)
+        os.utime(tmp_path / "cache" / "things" / f"{i:040x}.json", ns=(i * 10**9, i * 10**9))
+    left = sorted(int(f.stem, 16) for f in (tmp_path / "cache" / "things").glob("*.json"))
+    assert left == list(range(5, 11))                          # the older half gone, the newest kept
+    assert resources.kept("things", f"{10:040x}" + "0" * 24) == 10
