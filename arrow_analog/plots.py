@@ -74,8 +74,26 @@ def strip_chart_figure(rec, nets=None, title: str = "", overloaded=()):
     axes[-1, 0].set_xlabel("t [s]")
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    _strip_margins(fig, nets, bool(title))
     return fig
+
+
+def _strip_margins(fig, nets, titled: bool) -> None:
+    """A strip chart's fixed margins, in inches of its figure, set without measuring what is drawn
+    (``tight_layout`` measured every tick label, a third of the chart's time).
+
+    Left: the longest two-line net label (9 pt; a character at most 0.62 of its size), its pad, and
+    the volts' tick labels (10 pt, six characters: ``−17.75``); right: the engineering units' tick
+    labels and their one-line label (8 pt); below, the time axis; above, the title.
+    """
+    width, height = fig.get_size_inches()
+    label = max([3, *(len(n) for n in nets)]) * 9 * 0.62 / 72
+    left, right = 0.72 + label, 0.95
+    bottom, top, gap = 0.6, 0.45 if titled else 0.15, 0.25
+    n = max(len(nets), 1)
+    trace = (height - bottom - top - (n - 1) * gap) / n
+    fig.subplots_adjust(left=left / width, right=1 - right / width, bottom=bottom / height,
+                        top=1 - top / height, hspace=gap / trace)
 
 
 def strip_chart(rec, nets, path, title: str = "", overloaded=()) -> Path:
