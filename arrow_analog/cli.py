@@ -152,16 +152,19 @@ def _fail(message: str, code: int = 1):
 
 
 def cmd_run(args) -> int:
-    from . import machine
-    kept = machine.DEFAULT_ENGINE
-    machine.DEFAULT_ENGINE = args.engine or kept      # the engine of this command's runs (a scenario's too)
-    try:
-        return _run(args)
-    finally:
-        machine.DEFAULT_ENGINE = kept
+    from .drawing import Drawer
+    # a run that will draw starts its drawing worker first, before numba is imported (arrow_analog.drawing)
+    with Drawer(None if args.patch is None or args.plot else False) as drawer:
+        from . import machine
+        kept = machine.DEFAULT_ENGINE
+        machine.DEFAULT_ENGINE = args.engine or kept      # the engine of this command's runs (a scenario's too)
+        try:
+            return _run(args, drawer)
+        finally:
+            machine.DEFAULT_ENGINE = kept
 
 
-def _run(args) -> int:
+def _run(args, drawer) -> int:
     from .flight.scenario import is_scenario, run_problems
     from .flight.sweep import is_sweep
     from .machine import NonFiniteError, RunInterrupted, load
@@ -170,7 +173,7 @@ def _run(args) -> int:
     if is_sweep(patch):
         return _fail(f"arrow-analog: {patch} is a sweep: fly it with 'arrow-analog sweep {args.patch}'")
     if is_scenario(patch):
-        return _fly(args, patch, default_job)
+        return _fly(args, patch, default_job, drawer)
     try:
         m = load(patch)
     except PatchError as e:
@@ -197,7 +200,7 @@ def _run(args) -> int:
                     modes=modes_, halt_on_overload=args.halt_on_overload,
                     progress=True if args.progress else None)
     except (RunInterrupted, NonFiniteError) as e:
-        return _cut_short(e, out, plot, title, m)
+        return _cut_short(e, out, plot, title, m, drawer)
     print(f"{patch}: {title}")
     print(f"  {len(m.patch.blocks)} blocks, {len(m.integrators())} integrators; "
           f"{rec.method} at dt = {args.dt:g} s to t = {rec.t[-1]:g} s ({rec.status})")
@@ -205,17 +208,16 @@ def _run(args) -> int:
         [n for n in m.nets if n not in ("+ref", "-ref", "gnd")]
     _print_table(rec, show)
     print(rec.overload_report())
-    return _write(rec, out, plot, show, title, m)
+    return _write(rec, out, plot, show, title, m, drawer)
 
 
-def _fly(args, path, default_job) -> int:
+def _fly(args, path, default_job, drawer) -> int:
     """Run a scenario: trim, modes, the flight, peaks, overloads, recording and strip chart."""
-    from .flight.panel import DISPLAY_NETS, panel_at, peak_time
+    from .flight.panel import DISPLAY_NETS, peak_time
     from .flight.reference import Reference
     from .flight.groundrun import report as ground_report
     from .flight.scenario import COMMAND_LINE, OPTIONS, fly, load_scenario, parse_dampers
     from .machine import NonFiniteError, RunInterrupted
-    from .recording import free_name
     if args.modes:
         return _fail("arrow-analog: --modes does not apply to a scenario, which starts in OP from its trim")
     sc = load_scenario(path)
@@ -241,7 +243,7 @@ def _fly(args, path, default_job) -> int:
     except PatchError as e:
         return _fail(f"{sc.patch}: the patch has {len(e.problems)} problem(s):\n{e}")
     except (RunInterrupted, NonFiniteError) as e:
-        return _cut_short(e, out, plot, sc.name, None)
+        return _cut_short(e, out, plot, sc.name, None, drawer)
     m, rec, tr = flight.machine, flight.recording, flight.trim
     print(f"{path}: {sc.name}")
     print(tr.report())
@@ -258,12 +260,10 @@ def _fly(args, path, default_job) -> int:
     if ground:
         print(ground)
     print(rec.overload_report())
-    code = _write(rec, out, plot, shown, sc.name, m)
-    if code == 0 and default_job and not args.nets:
-        at = peak_time(rec, shown)
-        snap, _ = panel_at(rec, free_name(Path("out") / f"{path.stem}-panel.png"), at, title=sc.name)
-        print(f"instrument panel at t = {at:g} s (the peak response): {snap}")
-    return code
+    panel = None
+    if default_job and not args.nets and not rec.status.startswith("halted"):    # a panel only with status 0
+        panel = {"path": Path("out") / f"{path.stem}-panel.png", "at": peak_time(rec, shown), "title": sc.name}
+    return _write(rec, out, plot, shown, sc.name, m, drawer, panel)
 
 
 def _outputs(args, default_stem):
@@ -333,7 +333,7 @@ def output_path(path, option: str, suffixes) -> Path:
     return path
 
 
-def _cut_short(e, out, plot, title, m) -> int:
+def _cut_short(e, out, plot, title, m, drawer) -> int:
     """A run that Ctrl-C or a NaN stopped: what it simulated is reported and written, marked as such."""
     from .machine import NonFiniteError
     rec = e.recording
@@ -342,24 +342,38 @@ def _cut_short(e, out, plot, title, m) -> int:
     if len(rec.t):
         _print_table(rec, list(rec.nets)[:12])
         print(rec.overload_report())
-        _write(rec, out, plot, list(rec.nets), f"{title} ({rec.status})", m)
+        _write(rec, out, plot, list(rec.nets), f"{title} ({rec.status})", m, drawer)
     if isinstance(e, NonFiniteError):
         return _fail(f"arrow-analog: {e}", EXIT_BAD)
     return _fail(f"arrow-analog: {rec.status}", EXIT_INTERRUPTED)
 
 
-def _write(rec, out, plot, nets, title, m) -> int:
-    """Write the recording and the chart (paths settled by :func:`_outputs`); the run's exit status."""
-    from .plots import strip_chart
+def _write(rec, out, plot, nets, title, m, drawer, panel=None) -> int:
+    """Write the recording and the chart (paths settled by :func:`_outputs`), and the instrument panel
+    if asked (``panel``: its path before a free name is found, its time and title); the run's exit status.
+
+    The drawings go to ``drawer`` (:class:`~arrow_analog.drawing.Drawer`) first, so that its worker
+    draws them while this process writes the recording; each line is printed as before, in order,
+    once its file is written.
+    """
+    halted = rec.status.startswith("halted")
+    drawings = []
+    if plot:
+        driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads} if m is not None else set()
+        drawings.append(("strip chart", {"nets": nets[:8], "path": plot, "title": title, "overloaded": driven}))
+    if panel:
+        drawings.append(("panel", panel))
+    drawn = drawer.draw(rec, drawings)
     if out:
         out.parent.mkdir(parents=True, exist_ok=True)
         rec.save(out, overwrite=True)
         print(f"recording: {out}")
     if plot:
-        driven = {m.patch.blocks[o.element].outs.get("out") for o in rec.overloads} if m is not None else set()
-        strip_chart(rec, nets[:8], plot, title=title, overloaded=driven)
+        next(drawn)
         print(f"strip chart: {plot}")
-    if rec.status.startswith("halted"):
+    if panel:
+        print(f"instrument panel at t = {panel['at']:g} s (the peak response): {next(drawn)}")
+    if halted:
         return _fail(f"arrow-analog: the run {rec.status} (--halt-on-overload): exit status {EXIT_HALTED}",
                      EXIT_HALTED)
     return EXIT_OK
