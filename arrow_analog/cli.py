@@ -154,7 +154,9 @@ def _fail(message: str, code: int = 1):
 def cmd_run(args) -> int:
     from .drawing import Drawer
     # a run that will draw starts its drawing worker first, before numba is imported (arrow_analog.drawing)
-    with Drawer(None if args.patch is None or args.plot else False) as drawer:
+    default_job = args.patch is None
+    expect = ["panel"] if default_job and not args.nets else []
+    with Drawer(None if default_job or args.plot else False, expect) as drawer:
         from . import machine
         kept = machine.DEFAULT_ENGINE
         machine.DEFAULT_ENGINE = args.engine or kept      # the engine of this command's runs (a scenario's too)

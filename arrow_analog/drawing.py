@@ -59,14 +59,17 @@ def strip_chart(rec, nets, path, title="", overloaded=()):
 
 def panel(rec, path, at, title=""):
     """The instrument panel at time ``at`` (:func:`arrow_analog.flight.panel.panel_at`), under the first
-    name free when it is drawn (after the strip chart, as before); its path."""
+    name free when it is drawn (after the strip chart, as before); its path.  In a worker told to
+    expect it, its faces were built while the run flew (:data:`_READY`)."""
     from .flight.panel import panel_at
     from .recording import free_name
-    return panel_at(rec, free_name(path), at, title=title)[0]
+    return panel_at(rec, free_name(path), at, title=title, figure=_READY.pop("panel", None))[0]
 
 
 #: what a drawing may be: its name in :meth:`Drawer.draw` -> the function drawing it
 DRAWINGS = {"strip chart": strip_chart, "panel": panel}
+#: in the worker, figures built before the recording came, by drawing (each used once)
+_READY = {}
 
 
 def can_fork() -> bool:
@@ -94,13 +97,15 @@ class Drawer:
     ends the worker, stopping a drawing under way; a ``with`` block closes it.
     """
 
-    def __init__(self, worker: bool | None = None):
+    def __init__(self, worker: bool | None = None, expect=()):
+        """``worker``: True or False, or None for :func:`can_fork`; ``expect``: the drawings whose figures
+        the worker may build while it waits (``"panel"``: the default job draws it)."""
         self.pid = None
         if worker if worker is not None else can_fork():
-            self._fork()
+            self._fork(tuple(expect))
 
     # ------------------------------------------------------------------ this process
-    def _fork(self):
+    def _fork(self, expect):
         from_parent, to_worker = os.pipe()             # (read, write)
         from_worker, to_parent = os.pipe()
         pid = os.fork()
@@ -109,7 +114,7 @@ class Drawer:
             try:
                 os.close(to_worker)
                 os.close(from_worker)
-                code = _serve(os.fdopen(from_parent, "rb"), os.fdopen(to_parent, "wb"))
+                code = _serve(os.fdopen(from_parent, "rb"), os.fdopen(to_parent, "wb"), expect)
             finally:
                 os._exit(code)                         # no atexit, no flush of what the command buffered
         os.close(from_parent)
@@ -195,7 +200,7 @@ def _stop(signum, frame):
     raise _Stopped()
 
 
-def _serve(requests, reports) -> int:
+def _serve(requests, reports, expect=()) -> int:
     """The worker's life: warm up, then draw each request's drawings, reporting each; its exit status."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)       # Ctrl-C is the command's to act on
     signal.signal(signal.SIGTERM, _stop)
@@ -203,7 +208,7 @@ def _serve(requests, reports) -> int:
     os.dup2(devnull, 0)
     os.dup2(devnull, 1)
     try:
-        _warm_up()
+        _warm_up(expect)
         while True:
             try:
                 rec, drawings = pickle.load(requests)
@@ -239,15 +244,17 @@ def _portable(e):
     return stand_in, text
 
 
-def _warm_up():
+def _warm_up(expect=()):
     """Import matplotlib and draw a small figure with text, so that the fonts, the Agg renderer and
-    the PNG writer are loaded before the recording comes."""
+    the PNG writer are loaded before the recording comes; build the expected panel's faces."""
     import io
 
-    from .plots import _figure
+    from .plots import _figure, panel_figure
     fig = _figure((2.0, 1.5))
     ax = fig.add_subplot(1, 1, 1)
     ax.plot([0.0, 1.0], [0.0, 1.0])
     ax.set_ylabel("V", fontsize=9)
     ax.set_title("t", fontsize=10)
     fig.savefig(io.BytesIO(), format="png", dpi=30)
+    if "panel" in expect:
+        _READY["panel"] = panel_figure({})

@@ -98,7 +98,7 @@ FAILURES = {
         ["arrow_elevator_doublet.csv"]),
     "the panel cannot be drawn": (
         "from arrow_analog.flight import panel\n"
-        "def refuse(rec, path, at=None, title=''):\n"
+        "def refuse(rec, path, at=None, **kw):\n"
         "    raise panel.PanelError(f'--at {at:g}: no such time')\n"
         "panel.panel_at = refuse\n",
         "arrow-analog: --at 2: no such time",
@@ -156,8 +156,8 @@ def test_ctrl_c_while_drawing_leaves_no_partial_file_and_no_process(tmp_path, he
 CTRL_C_IN_FLIGHT = """
 import signal
 start_drawer = drawing.Drawer.__init__
-def start_drawer_then_patch_the_kernel(self, worker=None):
-    start_drawer(self, worker)
+def start_drawer_then_patch_the_kernel(self, *args, **kw):
+    start_drawer(self, *args, **kw)
     from arrow_analog import kernel, machine
     real, calls = kernel.run, []
     def ctrl_c_in_the_second_chunk(*args):

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import AnalogError
-from ..plots import panel_figure, panel_frames, save, save_gif
+from ..plots import panel_figure, panel_frames, save, save_gif, update_panel
 from ..recording import NetInfo, Recording
 
 #: instrument quantity -> the net of sheet 3.20 (or 3.25) that drives it
@@ -86,14 +86,23 @@ def peak_time(rec, nets=None) -> float:
     return float(rec.t[int(np.argmax(total))])
 
 
-def panel_at(rec, path, at: float | None = None, title: str = "") -> tuple[Path, float]:
-    """The panel at time ``at`` (default: :func:`peak_time`) as a PNG; returns (path, the time drawn)."""
+def panel_at(rec, path, at: float | None = None, title: str = "", figure=None) -> tuple[Path, float]:
+    """The panel at time ``at`` (default: :func:`peak_time`) as a PNG; returns (path, the time drawn).
+
+    ``figure``: a :func:`~arrow_analog.plots.panel_figure` built beforehand (while the run flew), moved
+    to this reading and titled instead of a new one built; the same picture, to the pixel.
+    """
     _check(rec)
     t = peak_time(rec) if at is None else float(at)
     if not rec.t[0] <= t <= rec.t[-1]:
         raise PanelError(f"--at {t:g}: the recording runs from {rec.t[0]:g} to {rec.t[-1]:g} s")
     i = int(np.argmin(np.abs(rec.t - t)))
-    return save(panel_figure(reading(rec, i), title), path), float(rec.t[i])
+    if figure is None:
+        figure = panel_figure(reading(rec, i), title)
+    else:
+        figure.panel_title = title
+        update_panel(figure, reading(rec, i))
+    return save(figure, path), float(rec.t[i])
 
 
 def panel_gif(rec, path, fps: float = 5.0, title: str = "", dpi: int = 60) -> tuple[Path, int]:
