@@ -12,8 +12,9 @@ import pytest
 import arrow_analog
 
 PACKAGE = Path(arrow_analog.__file__).parent
-#: the command-line front ends: they sit above both halves and may import either
-FRONT_ENDS = {"arrow_analog.cli", "arrow_analog.bench"}
+#: the command-line front ends: they sit above both halves and may import either (``drawing`` is the
+#: ``run`` command's drawing worker: it draws the panel, the wing's, as the command would)
+FRONT_ENDS = {"arrow_analog.cli", "arrow_analog.bench", "arrow_analog.drawing"}
 
 
 def _modules():
