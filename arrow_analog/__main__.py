@@ -1,6 +1,4 @@
 """``python -m arrow_analog``: the ``arrow-analog`` command."""
-import sys
+from .cli import command
 
-from .cli import main
-
-sys.exit(main())
+command()

@@ -901,5 +901,34 @@ def _closed_output() -> int:
     return 128 + 13                      # as a shell reports a command ended by SIGPIPE
 
 
+def command():
+    """The ``arrow-analog`` command (its entry point, and ``python -m arrow_analog``): :func:`main`, then
+    out of the process without the interpreter's tear-down of every module, which a run's numba,
+    LLVM and matplotlib make long (0.13 s of the default job's 2.3 s here, a twentieth).
+
+    Nothing is left undone by it: by the time :func:`main` returns, every file the command wrote is
+    closed and its drawing worker ended; the exit handlers run as at any exit (:mod:`atexit`: a
+    cluster closed, temporary files removed), and stdout and stderr are flushed.  Where another
+    Python thread still runs, or the exit handlers cannot be run first, the process leaves as usual.
+    """
+    import atexit
+    import threading
+
+    status = main()
+    run_exit_handlers = getattr(atexit, "_run_exitfuncs", None)
+    if run_exit_handlers is None or threading.active_count() > 1:
+        sys.exit(status)
+    run_exit_handlers()
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        status = _closed_output()
+    try:
+        sys.stderr.flush()
+    except OSError:
+        pass
+    os._exit(status if isinstance(status, int) else EXIT_OK)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    command()

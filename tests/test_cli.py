@@ -208,3 +208,36 @@ def test_a_command_imports_only_what_it_uses(argv, absent):
     assert r.returncode == 0, r.stderr[-2000:]
     imported = {line.rsplit("|", 1)[1].strip().split(".")[0] for line in r.stderr.splitlines() if "|" in line}
     assert "arrow_analog" in imported and not imported & set(absent), sorted(imported & set(absent))
+
+
+def _command(code, tmp_path):
+    """Run ``code`` (which ends in ``command()``) in a fresh process; (exit status, stdout, stderr)."""
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def test_the_command_leaves_with_mains_status_its_output_and_the_exit_handlers_run(tmp_path):
+    # command() leaves without the interpreter's tear-down (os._exit): main's status, all of a long
+    # output, and the exit handlers that a normal exit runs, in the order they would run
+    head = ("import atexit, sys\n"
+            "atexit.register(print, 'second handler', file=sys.stderr)\n"
+            "atexit.register(print, 'first handler', file=sys.stderr)\n"
+            "from arrow_analog.cli import command, main\n")
+    status, out, err = _command(head + "sys.argv = ['arrow-analog', 'kinds']\ncommand()", tmp_path)
+    assert status == 0 and err.splitlines() == ["first handler", "second handler"]
+    status, whole, _ = _command(head + "import atexit; atexit._clear()\nsys.exit(main(['kinds']))", tmp_path)
+    assert status == 0 and out == whole and len(out) > 2000          # every byte, as a plain exit gives
+    status, out, err = _command(head + "sys.argv = ['arrow-analog', 'run', 'no-such.yaml']\ncommand()", tmp_path)
+    assert status == 1 and "no such patch file" in err and err.rstrip().endswith("second handler")
+
+
+def test_the_command_leaves_as_usual_while_another_thread_runs(tmp_path):
+    code = ("import sys, threading, time\n"
+            "from arrow_analog.cli import command\n"
+            "t = threading.Thread(target=lambda: (time.sleep(0.5), print('thread done', flush=True)))\n"
+            "t.start()\n"
+            "sys.argv = ['arrow-analog', '--version']\n"
+            "command()")
+    status, out, _ = _command(code, tmp_path)
+    assert status == 0 and out.splitlines() == [f"arrow-analog {__import__('arrow_analog').__version__}",
+                                                "thread done"]   # joined, as at any exit
