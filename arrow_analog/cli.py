@@ -909,14 +909,16 @@ def command():
     Nothing is left undone by it: by the time :func:`main` returns, every file the command wrote is
     closed and its drawing worker ended; the exit handlers run as at any exit (:mod:`atexit`: a
     cluster closed, temporary files removed), and stdout and stderr are flushed.  Where another
-    Python thread still runs, or the exit handlers cannot be run first, the process leaves as usual.
+    Python thread still runs, a profiler or a debugger watches (it reports as the process ends), or the
+    exit handlers cannot be run first, the process leaves as usual.
     """
     import atexit
     import threading
 
     status = main()
     run_exit_handlers = getattr(atexit, "_run_exitfuncs", None)
-    if run_exit_handlers is None or threading.active_count() > 1:
+    watched = sys.getprofile() is not None or sys.gettrace() is not None   # a profiler, a debugger, coverage
+    if run_exit_handlers is None or threading.active_count() > 1 or watched:
         sys.exit(status)
     run_exit_handlers()
     try:

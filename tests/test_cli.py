@@ -241,3 +241,19 @@ def test_the_command_leaves_as_usual_while_another_thread_runs(tmp_path):
     status, out, _ = _command(code, tmp_path)
     assert status == 0 and out.splitlines() == [f"arrow-analog {__import__('arrow_analog').__version__}",
                                                 "thread done"]   # joined, as at any exit
+
+
+@pytest.mark.parametrize("watch, torn_down", [("", False), ("sys.setprofile(lambda *a: None)\n", True),
+                                               ("sys.settrace(lambda *a: None)\n", True)])
+def test_the_command_skips_the_tear_down_unless_a_profiler_or_debugger_watches(tmp_path, watch, torn_down):
+    # a file left open is flushed by the tear-down: not by a plain command (whose own files are all
+    # closed before it leaves), but under a profiler or a debugger, which report as the process ends
+    # (`python -m cProfile -m arrow_analog ...`)
+    code = ("import sys\n"
+            "left_open = open('left-open.txt', 'w')\n"
+            "left_open.write('flushed by the tear-down')\n"
+            "from arrow_analog.cli import command\n"
+            "sys.argv = ['arrow-analog', '--version']\n" + watch + "command()")
+    status, out, _ = _command(code, tmp_path)
+    assert status == 0 and out.startswith("arrow-analog ")
+    assert ((tmp_path / "left-open.txt").read_text() == "flushed by the tear-down") == torn_down
