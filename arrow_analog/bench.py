@@ -265,7 +265,7 @@ def batch_lines(scenario, flights: int, single: int, t_end: float = 60.0) -> flo
         print(f"single, {single} {t_end:g}-s Arrow flights one after another through fly() with their set-up, "
               f"{name}: {rates[name]:.2f} flights/s  ({single_s:.1f} s, {single_cpu / single:.2f} s CPU a flight)")
     note = "" if flights >= 1000 and t_end == 60.0 else "; the issue's figure is 1,000 60-s flights: --flights 1000"
-    how = {"lanes": f"lanes of {min(machine.LANES, -(-flights // (os.cpu_count() or 1)))}",
+    how = {"lanes": f"lanes of {machine.lane_groups(flights, machine.LANES, os.cpu_count() or 1)}",
            "generated": "the generated kernel, a run a flight"}
     best = 0.0
     for engine, (wall, cpu) in batches.items():

@@ -204,10 +204,11 @@ class Machine:
           done for every lane in a row: the cost of interpreting the patch
           program is paid once for all of them.  The calls run on
           ``threads`` threads (default: one per core), each a group of lanes.
-        * ``"auto"`` (the default): as ``run``'s ``auto``, each variant its
-          own run, where that is the generated kernel (compiled: it runs a
-          lane faster than the lanes interpreter, measured by ``arrow-analog
-          bench``); otherwise lanes, for a card set with at least
+        * ``"auto"`` (the default): lanes where they are the faster, else each
+          variant its own run, as ``run``'s ``auto`` makes it: over the
+          generated kernel, where the card set's groups of lanes are at least
+          :data:`LANES_OVER_GENERATED` wide (a batch of 32 or more on two
+          threads); over the interpreter, for a card set with at least
           :data:`LANES_FROM` variants (:func:`batch_engine`).
         * ``"generated"``, ``"interpreter"``, ``"oracle"``: each variant is
           its own run of that engine, as :meth:`run` makes it, on the threads.
@@ -241,6 +242,12 @@ class Machine:
             lanes = LANES
         if isinstance(lanes, bool) or int(lanes) != lanes or lanes < 1:
             raise SettingError(f"lanes must be a whole number >= 1, not {lanes}")
+        lanes = int(lanes)
+        if threads is None:
+            threads = os.cpu_count() or 1
+        if isinstance(threads, bool) or int(threads) != threads or threads < 1:
+            raise SettingError(f"threads must be a whole number >= 1, not {threads}")
+        threads = int(threads)
         counts = {}                          # how many variants each card set has (lanes need enough of them)
         for i, var in enumerate(variants):
             if not isinstance(var, dict):
@@ -263,7 +270,7 @@ class Machine:
             if key not in machines:
                 m = self if cards is None else self._with_cards(cards)
                 step_fn, ran = m._step_function("interpreter" if asked == "lanes" else asked)
-                if batch_engine(asked, ran, counts[key], exact) == "lanes":
+                if batch_engine(asked, ran, counts[key], exact, lanes, threads) == "lanes":
                     step_fn, ran = None, "lanes"
                 machines[key] = (m, step_fn, ran)
             return machines[key]
@@ -276,13 +283,6 @@ class Machine:
             except (SettingError, PatchError, CardError) as e:
                 e.args = (f"variant {i}: {e.args[0]}",) + e.args[1:] if e.args else e.args
                 raise
-        if threads is None:
-            threads = os.cpu_count() or 1
-        if isinstance(threads, bool) or int(threads) != threads or threads < 1:
-            raise SettingError(f"threads must be a whole number >= 1, not {threads}")
-        threads = int(threads)
-
-        lanes = int(lanes)
 
         def call(ks):
             """The variants ``ks`` (indices into ``plans``): one run of their engine, or lanes of one call."""
@@ -299,7 +299,7 @@ class Machine:
             if step_fn is None:
                 by_set.setdefault(id(m), []).append(k)
         for ks in by_set.values():           # groups of lanes, as even as the threads allow
-            size = -(-len(ks) // max(-(-len(ks) // lanes), min(threads, len(ks))))
+            size = lane_groups(len(ks), lanes, threads)
             work.extend(ks[i:i + size] for i in range(0, len(ks), size))
         if threads == 1 or len(work) <= 1:
             outs = [call(ks) for ks in work]
@@ -578,28 +578,51 @@ def _compiled():
 
 #: lanes in one call of the lanes interpreter (:meth:`Machine.run_batch`), at most
 LANES = 32
-#: ``run_batch(engine="auto")`` runs a card set's variants as lanes when it has at least this many
+#: ``run_batch(engine="auto")`` runs a card set's variants as lanes, where a run would be the interpreter's,
+#: when it has at least this many
 LANES_FROM = 4
+#: ... and, where a run would be the generated kernel's, when each group of lanes is at least this wide:
+#: measured on a 2-core AMD EPYC (60-s Arrow flights, 2 threads), lanes ran a flight in 0.33 s of CPU in
+#: groups of 16 and 0.29 s in groups of 32, against the generated kernel's 0.41-0.42 s on the same
+#: threads; in groups of 8, 0.49 s (``python -m arrow_analog bench --flights N`` prints both)
+LANES_OVER_GENERATED = 16
 
 
-def batch_engine(asked: str, single: str, n: int, exact: bool = True) -> str:
+def lane_groups(n: int, lanes: int = LANES, threads: int = 1) -> int:
+    """The width of the groups ``n`` lanes are run in by :meth:`Machine.run_batch`: at most ``lanes``, as
+    even as the ``threads`` allow (a group a thread where the lanes are few enough).
+
+    >>> lane_groups(1000, 32, 2), lane_groups(40, 32, 2), lane_groups(5, 32, 2), lane_groups(3, 32, 8)
+    (32, 20, 3, 1)
+    """
+    return -(-n // max(-(-n // lanes), min(threads, n)))
+
+
+def batch_engine(asked: str, single: str, n: int, exact: bool = True, lanes: int = LANES, threads: int = 1) -> str:
     """What runs a card set's ``n`` variants in :meth:`Machine.run_batch` when ``asked`` for an engine, and a
     single run would take ``single``: "lanes", or ``single`` (each variant its own run, on threads).
 
-    ``auto`` takes the generated kernel where a run would (it is compiled: it runs a lane faster than the
-    lanes interpreter does), else lanes for :data:`LANES_FROM` variants or more (they compile nothing), where
-    a lane is its single run to the bit (``exact``: :func:`arrow_analog.lanes.exact`).
+    ``auto`` takes lanes where a lane is its single run to the bit (``exact``: :func:`arrow_analog.lanes.exact`)
+    and they are the faster: over the interpreter, for :data:`LANES_FROM` variants or more (they compile
+    nothing); over the generated kernel, where the groups of lanes (:func:`lane_groups`, of ``lanes`` on
+    ``threads``) are at least :data:`LANES_OVER_GENERATED` wide.
 
     >>> batch_engine("auto", "generated", 100), batch_engine("auto", "interpreter", 100)
+    ('lanes', 'lanes')
+    >>> batch_engine("auto", "generated", 20, threads=2), batch_engine("auto", "generated", 32, threads=2)
     ('generated', 'lanes')
     >>> batch_engine("auto", "interpreter", 2), batch_engine("lanes", "interpreter", 1)
     ('interpreter', 'lanes')
     >>> batch_engine("auto", "interpreter", 100, exact=False)
     'interpreter'
     """
-    if asked == "lanes" or (asked == "auto" and single != "generated" and n >= LANES_FROM and exact):
+    if asked == "lanes":
         return "lanes"
-    return single
+    if asked != "auto" or not exact:
+        return single
+    if single == "generated":
+        return "lanes" if lane_groups(n, lanes, threads) >= LANES_OVER_GENERATED else single
+    return "lanes" if n >= LANES_FROM else single
 
 
 def _card_key(cards):

@@ -136,12 +136,27 @@ def test_the_arrow_as_lanes():
 def test_auto_runs_lanes_for_enough_variants_without_the_generated_kernel(every_kind, monkeypatch):
     from arrow_analog import codegen, kernel
     from arrow_analog.machine import LANES_FROM, batch_engine
-    assert batch_engine("auto", "generated", 1000) == "generated"
     assert [batch_engine("auto", "interpreter", n) for n in (LANES_FROM - 1, LANES_FROM)] == ["interpreter", "lanes"]
     monkeypatch.setattr(codegen, "choose", lambda k, engine: (kernel.run, "interpreter"))
     few = every_kind.run_batch([{}] * (LANES_FROM - 1), 0.1, engine="auto", threads=1)
     many = every_kind.run_batch([{}] * LANES_FROM, 0.1, engine="auto", threads=1)
     assert {r.engine for r in few} == {"interpreter"} and {r.engine for r in many} == {"lanes"}
+    same(few[0], many[-1])
+
+
+def test_auto_runs_lanes_over_the_generated_kernel_where_the_groups_are_wide(every_kind, monkeypatch):
+    from arrow_analog import codegen, kernel
+    from arrow_analog.machine import LANES_OVER_GENERATED as WIDE, batch_engine, lane_groups
+    assert [lane_groups(n, 32, 2) for n in (2 * WIDE - 1, 2 * WIDE, 1000)] == [WIDE, WIDE, 32]
+    assert batch_engine("auto", "generated", 2 * WIDE - 2, threads=2) == "generated"      # groups of WIDE - 1
+    assert batch_engine("auto", "generated", 2 * WIDE, threads=2) == "lanes"
+    assert batch_engine("auto", "generated", WIDE - 1, threads=1) == "generated"
+    assert batch_engine("auto", "generated", 1000, lanes=WIDE - 1, threads=1) == "generated"   # narrow, asked
+    # the choice, in a batch: the interpreter's kernel stands in for a compiled generated one
+    monkeypatch.setattr(codegen, "choose", lambda k, engine: (kernel.run, "generated"))
+    few = every_kind.run_batch([{}] * (WIDE - 1), 0.1, engine="auto", threads=1)
+    many = every_kind.run_batch([{}] * WIDE, 0.1, engine="auto", threads=1)
+    assert {r.engine for r in few} == {"generated"} and {r.engine for r in many} == {"lanes"}
     same(few[0], many[-1])
 
 
