@@ -46,9 +46,60 @@ from collections import namedtuple
 
 import numpy as np
 
+
+def _numba_without_all_of_scipy_linalg() -> bool:
+    """Have numba load its array lowering (``numba.np.arraymath``) now, its BLAS probe reading only the two
+    modules of scipy.linalg it looks for, not the whole package (0.3 s of a process's start-up, for linear
+    algebra that no kernel does); True if it was so loaded.
+
+    The probe (``numba.np.arraymath._check_blas``, run as that module is imported, at numba's first
+    compile or cache load) imports ``scipy.linalg.cython_blas``, and with it ``scipy/linalg/__init__.py``.
+    Here, while the probe runs, a bare module with the package's path stands in for ``scipy.linalg``:
+    ``cython_blas`` and ``cython_lapack`` load from it as they would, and numba finds its BLAS as before.
+    The stand-in is taken away after, and they with it (an extension module is loaded once a process:
+    imported again, it is the same module), so a later ``import scipy.linalg`` is the whole package, its
+    submodules on it, as ever.
+    Where numba's lowering or scipy.linalg is in already, scipy is not installed, or another thread runs
+    (an import of its own could see the stand-in), numba is left to load as it does; where the probe
+    failed on the stand-in (a scipy whose BLAS module needs more of its package), it is run again on
+    the whole package, so that numba finds what it would have found.
+    """
+    import importlib
+    import os
+    import sys
+    import threading
+    import types as _types
+
+    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules or threading.active_count() > 1:
+        return False
+    try:
+        import scipy
+    except ImportError:
+        return False
+    stand_in = _types.ModuleType("scipy.linalg", "stands in for scipy.linalg while numba probes its BLAS")
+    stand_in.__path__ = [os.path.join(os.path.dirname(scipy.__file__), "linalg")]
+    sys.modules["scipy.linalg"] = stand_in
+    try:
+        arraymath = importlib.import_module("numba.np.arraymath")      # its import is its BLAS probe
+    except ImportError:               # a numba without it: left to load as it does
+        return False
+    finally:
+        if sys.modules.get("scipy.linalg") is stand_in:
+            del sys.modules["scipy.linalg"]
+            for name in [m for m in sys.modules if m.startswith("scipy.linalg.")]:
+                del sys.modules[name]     # imported again, they are the same modules, set on the whole package
+        if vars(scipy).get("linalg") is stand_in:
+            del scipy.linalg
+    if getattr(arraymath, "_HAVE_BLAS", True) is False:     # a scipy whose BLAS needs more of its package:
+        arraymath._HAVE_BLAS = arraymath._check_blas()      # numba's probe again, on the whole of it
+        return False
+    return True
+
+
 if __name__ == "arrow_analog.pure_kernel":     # this file read as plain Python by arrow_analog.oracle: no numba
     from .oracle import intrinsic, njit, types
 else:
+    _numba_without_all_of_scipy_linalg()
     from numba import njit, types
     from numba.extending import intrinsic
 

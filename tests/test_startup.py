@@ -119,3 +119,66 @@ def test_the_bench_says_which_engine_a_fresh_decay_run_takes():
     from arrow_analog import bench
     assert bench._fresh_engine(EXAMPLES / "decay.yaml", 1.0) == \
         "the oracle (loaded: none of numba, scipy, matplotlib)"
+
+
+# --------------------------------------------------------------------------- numba without all of scipy.linalg
+def test_a_compiled_run_loads_numba_without_all_of_scipy_linalg_which_is_whole_when_asked_for():
+    # numba's BLAS probe reads scipy.linalg.cython_blas; the kernel has it read without running the whole
+    # of scipy.linalg (kernel._numba_without_all_of_scipy_linalg), and a later import is the whole package
+    script = r"""
+import json, sys
+import numpy as np
+import arrow_analog
+rec = arrow_analog.load("examples/decay.yaml").run(1.0, engine="interpreter")
+seen = {"linalg_in": sorted(m for m in sys.modules if m.startswith("scipy.linalg")),
+        "x": float(rec.volts("x")[-1])}
+import numba
+import numba.np.arraymath
+seen["blas"] = numba.np.arraymath._HAVE_BLAS
+
+@numba.njit
+def solve_and_dot(a, b):
+    return np.linalg.solve(a, b), np.dot(a, b)
+
+a, b = np.array([[2.0, 1.0], [1.0, 3.0]]), np.array([1.0, 2.0])
+x, y = solve_and_dot(a, b)
+import scipy.linalg
+import scipy.optimize
+seen.update(numba_solve=x.tolist(), numba_dot=y.tolist(), scipy_solve=scipy.linalg.solve(a, b).tolist(),
+            has=[hasattr(scipy.linalg, n) for n in ("lu", "cython_blas", "cython_lapack")],
+            root=float(scipy.optimize.fsolve(lambda z: z * z - 2.0, 1.0)[0]))
+print(json.dumps(seen))
+"""
+    seen = json.loads(_python(script).splitlines()[-1])
+    assert seen["linalg_in"] == [] and seen["blas"] is True
+    assert seen["x"] == pytest.approx(100.0 * np.exp(-0.5), abs=0.05)
+    assert seen["numba_solve"] == pytest.approx([0.2, 0.6]) and seen["numba_dot"] == [4.0, 7.0]
+    assert seen["scipy_solve"] == pytest.approx([0.2, 0.6]) and seen["has"] == [True, True, True]
+    assert seen["root"] == pytest.approx(2.0 ** 0.5)
+
+
+def test_where_scipy_linalg_is_in_already_numba_loads_as_it_does():
+    script = ("import sys, scipy.linalg\n"
+              "whole = sys.modules['scipy.linalg']\n"
+              "from arrow_analog import kernel\n"
+              "print(kernel._numba_without_all_of_scipy_linalg(), sys.modules['scipy.linalg'] is whole)")
+    assert _python(script).split() == ["False", "True"]
+
+
+def test_where_the_probe_fails_on_the_stand_in_it_is_run_again_on_the_whole_package():
+    # a scipy whose cython_blas would need more of scipy.linalg than the stand-in has: refused while the
+    # stand-in is in; numba must still find its BLAS, as it would have without the stand-in
+    script = r"""
+import importlib.abc, sys
+class NeedsTheWholePackage(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        parent = sys.modules.get("scipy.linalg")
+        if name == "scipy.linalg.cython_blas" and parent is not None and not hasattr(parent, "solve"):
+            raise ImportError("cython_blas needs scipy.linalg._fblas")
+        return None
+sys.meta_path.insert(0, NeedsTheWholePackage())
+from arrow_analog import kernel
+import numba.np.arraymath
+print(numba.np.arraymath._HAVE_BLAS, hasattr(sys.modules.get("scipy.linalg"), "solve"))
+"""
+    assert _python(script).split() == ["True", "True"]
