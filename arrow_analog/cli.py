@@ -155,8 +155,9 @@ def cmd_run(args) -> int:
     from .drawing import Drawer
     # a run that will draw starts its drawing worker first, before numba is imported (arrow_analog.drawing)
     default_job = args.patch is None
-    expect = ["panel"] if default_job and not args.nets else []
-    with Drawer(None if default_job or args.plot else False, expect) as drawer:
+    with Drawer(None if default_job or args.plot else False) as drawer:
+        if default_job and not args.nets:
+            drawer.prepare("panel")
         from . import machine
         kept = machine.DEFAULT_ENGINE
         machine.DEFAULT_ENGINE = args.engine or kept      # the engine of this command's runs (a scenario's too)
@@ -196,6 +197,10 @@ def _run(args, drawer) -> int:
     out, plot = _outputs(args, patch.stem if default_job else None)
     if out is False or plot is False:
         return EXIT_BAD
+    show = nets or [m.patch.blocks[i].outs["out"] for i in m.integrators()] or \
+        [n for n in m.nets if n not in ("+ref", "-ref", "gnd")]
+    if plot:
+        drawer.prepare("strip chart", strips=len(show[:8]))
     title = m.patch.title or patch.stem
     try:
         rec = m.run(args.t_end, dt=args.dt, method=args.method, every=every, set=set_,
@@ -206,8 +211,6 @@ def _run(args, drawer) -> int:
     print(f"{patch}: {title}")
     print(f"  {len(m.patch.blocks)} blocks, {len(m.integrators())} integrators; "
           f"{rec.method} at dt = {args.dt:g} s to t = {rec.t[-1]:g} s ({rec.status})")
-    show = nets or [m.patch.blocks[i].outs["out"] for i in m.integrators()] or \
-        [n for n in m.nets if n not in ("+ref", "-ref", "gnd")]
     _print_table(rec, show)
     print(rec.overload_report())
     return _write(rec, out, plot, show, title, m, drawer)
@@ -238,6 +241,8 @@ def _fly(args, path, default_job, drawer) -> int:
     out, plot = _outputs(args, path.stem if default_job else None)
     if out is False or plot is False:
         return EXIT_BAD
+    if plot:
+        drawer.prepare("strip chart", strips=len(shown[:8]))
     ref = Reference()
     try:
         flight = fly(sc, ref, progress=True if args.progress else None, method=args.method,

@@ -9,8 +9,9 @@ is not safe once numba's threads exist).  What runs where:
 =====================================  ===============================================
 the command's process                  the drawing worker (forked at the start)
 =====================================  ===============================================
-imports, trim, flight, the printing    imports matplotlib and draws a small figure, so
-                                       that its fonts and PNG writer are loaded
+imports, trim, flight, the printing;   imports matplotlib and draws a small figure, so
+tells the worker what to prepare       that its fonts and PNG writer are loaded; builds
+(:meth:`Drawer.prepare`)               the panel's faces and the strip chart's frame
 sends the recording and the drawings   takes them
 writes the recording (CSV or NPZ)      draws the strip chart, then the panel, each
                                        written whole (``resources.write_whole``)
@@ -52,23 +53,39 @@ STOP_WAIT = 5.0
 
 
 def strip_chart(rec, nets, path, title="", overloaded=()):
-    """The strip chart of a run (:func:`arrow_analog.plots.strip_chart`); its path."""
+    """The strip chart of a run (:func:`arrow_analog.plots.strip_chart`); its path.  On the frame
+    built while the run flew, if the worker was told to prepare one of as many strips."""
     from . import plots
-    return plots.strip_chart(rec, nets, path, title=title, overloaded=overloaded)
+    frame = _READY.pop("strip chart", None)
+    if frame is not None and len(frame.strips) != len(nets):
+        frame = None
+    return plots.strip_chart(rec, nets, path, title=title, overloaded=overloaded, frame=frame)
 
 
 def panel(rec, path, at, title=""):
     """The instrument panel at time ``at`` (:func:`arrow_analog.flight.panel.panel_at`), under the first
-    name free when it is drawn (after the strip chart, as before); its path.  In a worker told to
-    expect it, its faces were built while the run flew (:data:`_READY`)."""
+    name free when it is drawn (after the strip chart, as before); its path.  On the faces built
+    while the run flew, if the worker was told to prepare them."""
     from .flight.panel import panel_at
     from .recording import free_name
     return panel_at(rec, free_name(path), at, title=title, figure=_READY.pop("panel", None))[0]
 
 
+def _strip_chart_frame(strips):
+    from .plots import strip_chart_frame
+    return strip_chart_frame(strips)
+
+
+def _panel_faces():
+    from .plots import panel_figure
+    return panel_figure({})
+
+
 #: what a drawing may be: its name in :meth:`Drawer.draw` -> the function drawing it
 DRAWINGS = {"strip chart": strip_chart, "panel": panel}
-#: in the worker, figures built before the recording came, by drawing (each used once)
+#: what of a drawing can be built before its recording exists (:meth:`Drawer.prepare`)
+PREPARE = {"strip chart": _strip_chart_frame, "panel": _panel_faces}
+#: in the worker, what was prepared, by drawing (each used once, by the next of its drawings)
 _READY = {}
 
 
@@ -92,20 +109,20 @@ class _RemoteTraceback(Exception):
 class Drawer:
     """Draws a run's pictures: in a worker process forked now if :func:`can_fork`, else in this one.
 
-    :meth:`draw` hands over the recording and the drawings; the iterator it returns gives each
-    drawing's result (a path) in order, raising a drawing's error where it comes.  :meth:`close`
-    ends the worker, stopping a drawing under way; a ``with`` block closes it.
+    :meth:`prepare` has the worker build what it can of a drawing before the run; :meth:`draw`
+    hands over the recording and the drawings, and the iterator it returns gives each drawing's
+    result (a path) in order, raising a drawing's error where it comes.  :meth:`close` ends the
+    worker, stopping a drawing under way; a ``with`` block closes it.
     """
 
-    def __init__(self, worker: bool | None = None, expect=()):
-        """``worker``: True or False, or None for :func:`can_fork`; ``expect``: the drawings whose figures
-        the worker may build while it waits (``"panel"``: the default job draws it)."""
+    def __init__(self, worker: bool | None = None):
+        """``worker``: True or False, or None for :func:`can_fork`."""
         self.pid = None
         if worker if worker is not None else can_fork():
-            self._fork(tuple(expect))
+            self._fork()
 
     # ------------------------------------------------------------------ this process
-    def _fork(self, expect):
+    def _fork(self):
         from_parent, to_worker = os.pipe()             # (read, write)
         from_worker, to_parent = os.pipe()
         pid = os.fork()
@@ -114,7 +131,7 @@ class Drawer:
             try:
                 os.close(to_worker)
                 os.close(from_worker)
-                code = _serve(os.fdopen(from_parent, "rb"), os.fdopen(to_parent, "wb"), expect)
+                code = _serve(os.fdopen(from_parent, "rb"), os.fdopen(to_parent, "wb"))
             finally:
                 os._exit(code)                         # no atexit, no flush of what the command buffered
         os.close(from_parent)
@@ -123,19 +140,29 @@ class Drawer:
         self._send = os.fdopen(to_worker, "wb")
         self._receive = os.fdopen(from_worker, "rb")
 
+    def _tell(self, message) -> bool:
+        """Send the worker a message; False if it is gone (then closed, and what follows is drawn here)."""
+        try:
+            pickle.dump(message, self._send, protocol=pickle.HIGHEST_PROTOCOL)
+            self._send.flush()
+        except BrokenPipeError:
+            self.close()
+            return False
+        return True
+
+    def prepare(self, name, **kw):
+        """Have the worker build, while it waits, what the drawing ``name`` (of :data:`PREPARE`) needs
+        before its recording: ``"strip chart"``, ``strips=N``; ``"panel"``.  Here: nothing."""
+        if self.pid is not None:
+            self._tell(("prepare", name, kw))
+
     def draw(self, rec, drawings):
         """Draw ``drawings``, ``[(name, keywords)]`` (names of :data:`DRAWINGS`), of the recording ``rec``;
         an iterator of their results, in order.  In the worker they are drawn now, while the caller goes
         on; here, each as its result is asked for."""
         drawings = [(name, dict(kw)) for name, kw in drawings]
-        if self.pid is not None and drawings:
-            try:
-                pickle.dump((rec, drawings), self._send, protocol=pickle.HIGHEST_PROTOCOL)
-                self._send.flush()
-            except BrokenPipeError:                    # the worker is gone: draw here
-                self.close()
-            else:
-                return self._reports(rec, drawings)
+        if self.pid is not None and drawings and self._tell(("draw", rec, drawings)):
+            return self._reports(rec, drawings)
         return (DRAWINGS[name](rec, **kw) for name, kw in drawings)
 
     def _reports(self, rec, drawings):
@@ -200,20 +227,29 @@ def _stop(signum, frame):
     raise _Stopped()
 
 
-def _serve(requests, reports, expect=()) -> int:
-    """The worker's life: warm up, then draw each request's drawings, reporting each; its exit status."""
+def _serve(requests, reports) -> int:
+    """The worker's life: warm up, then prepare what it is told to, and draw each request's drawings,
+    reporting each; its exit status."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)       # Ctrl-C is the command's to act on
     signal.signal(signal.SIGTERM, _stop)
     devnull = os.open(os.devnull, os.O_RDWR)           # it reads and prints nothing (stderr stays, for warnings)
     os.dup2(devnull, 0)
     os.dup2(devnull, 1)
     try:
-        _warm_up(expect)
+        _warm_up()
         while True:
             try:
-                rec, drawings = pickle.load(requests)
+                message = pickle.load(requests)
             except EOFError:                           # the command has nothing more, or went away
                 return 0
+            if message[0] == "prepare":
+                _, name, kw = message
+                try:
+                    _READY[name] = PREPARE[name](**kw)
+                except Exception:                      # only time lost: the drawing is built from the start
+                    _READY.pop(name, None)
+                continue
+            _, rec, drawings = message
             for name, kw in drawings:
                 try:
                     report = ("done", DRAWINGS[name](rec, **kw))
@@ -244,17 +280,15 @@ def _portable(e):
     return stand_in, text
 
 
-def _warm_up(expect=()):
+def _warm_up():
     """Import matplotlib and draw a small figure with text, so that the fonts, the Agg renderer and
-    the PNG writer are loaded before the recording comes; build the expected panel's faces."""
+    the PNG writer are loaded before the recording comes."""
     import io
 
-    from .plots import _figure, panel_figure
+    from .plots import _figure
     fig = _figure((2.0, 1.5))
     ax = fig.add_subplot(1, 1, 1)
     ax.plot([0.0, 1.0], [0.0, 1.0])
     ax.set_ylabel("V", fontsize=9)
     ax.set_title("t", fontsize=10)
     fig.savefig(io.BytesIO(), format="png", dpi=30)
-    if "panel" in expect:
-        _READY["panel"] = panel_figure({})

@@ -45,18 +45,33 @@ def save(fig, path, dpi: int = 110) -> Path:
 
 
 # --------------------------------------------------------------------------- strip charts
-def strip_chart_figure(rec, nets=None, title: str = "", overloaded=()):
+def strip_chart_frame(n: int):
+    """A strip chart's figure before its traces: ``n`` strips, each with its right-hand axis (a fifth
+    of the chart's time, which the drawing worker spends while the run flies)."""
+    fig = _figure((9, 1.6 + 1.45 * n))
+    fig.strips = []
+    for ax in fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]:
+        scale = [1.0]                             # the net's, set when it is drawn: read by the axis then
+        sec = ax.secondary_yaxis("right", functions=(lambda x, s=scale: x / s[0], lambda y, s=scale: y * s[0]))
+        fig.strips.append((ax, sec, scale))
+    return fig
+
+
+def strip_chart_figure(rec, nets=None, title: str = "", overloaded=(), frame=None):
     """One trace per net, stacked as on a pen recorder.
 
     Each trace's left axis is machine volts, spanning the trace's travel (the
     ±100 V machine unit dashed where in view); the right axis reads the same
     trace in engineering units (volts / scale).  Nets driven by an amplifier
     that overloaded are drawn red.  ``nets`` defaults to the first eight recorded.
+    ``frame``: a :func:`strip_chart_frame` for as many nets, made beforehand, drawn on instead
+    of a new one (the same picture).
     """
     nets = list(rec.nets)[:8] if nets is None else list(nets)
-    fig = _figure((9, 1.6 + 1.45 * len(nets)))
-    axes = fig.subplots(len(nets), 1, sharex=True, squeeze=False)
-    for ax, net in zip(axes[:, 0], nets):
+    fig = strip_chart_frame(len(nets)) if frame is None else frame
+    if len(fig.strips) != len(nets):
+        raise ValueError(f"a frame of {len(fig.strips)} strips for {len(nets)} nets")
+    for (ax, sec, scale), net in zip(fig.strips, nets):
         info = rec.nets[net]
         v = rec.volts(net)
         ax.plot(rec.t, v, color="tab:red" if net in overloaded else "tab:blue", lw=1.2)
@@ -69,9 +84,9 @@ def strip_chart_figure(rec, nets=None, title: str = "", overloaded=()):
         ax.set_ylim(lo, hi)
         ax.set_ylabel(f"{net}\n[V]", rotation=0, ha="right", va="center", fontsize=9)
         ax.grid(True, lw=0.3)
-        sec = ax.secondary_yaxis("right", functions=(lambda x, s=info.scale: x / s, lambda y, s=info.scale: y * s))
+        scale[0] = info.scale
         sec.set_ylabel(f"{info.quantity} [{info.unit}]", fontsize=8)
-    axes[-1, 0].set_xlabel("t [s]")
+    fig.strips[-1][0].set_xlabel("t [s]")
     if title:
         fig.suptitle(title, fontsize=10)
     _strip_margins(fig, nets, bool(title))
@@ -96,9 +111,9 @@ def _strip_margins(fig, nets, titled: bool) -> None:
                         top=1 - top / height, hspace=gap / trace)
 
 
-def strip_chart(rec, nets, path, title: str = "", overloaded=()) -> Path:
+def strip_chart(rec, nets, path, title: str = "", overloaded=(), frame=None) -> Path:
     """:func:`strip_chart_figure`, written as a PNG."""
-    return save(strip_chart_figure(rec, nets, title=title, overloaded=overloaded), path)
+    return save(strip_chart_figure(rec, nets, title=title, overloaded=overloaded, frame=frame), path)
 
 
 # --------------------------------------------------------------------------- function cards
@@ -489,5 +504,5 @@ def _safe_filename(text: str) -> str:
     return "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in text)
 
 
-__all__ = ["save", "strip_chart_figure", "strip_chart", "card_figure", "draw_cards", "envelope_figure",
+__all__ = ["save", "strip_chart_frame", "strip_chart_figure", "strip_chart", "card_figure", "draw_cards", "envelope_figure",
            "panel_figure", "update_panel", "panel_frames", "save_gif", "figure_image", "PANEL_LAYOUT", "CHART_REACH"]

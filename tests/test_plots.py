@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from arrow_analog.plots import draw_cards, strip_chart, strip_chart_figure
+from arrow_analog.plots import draw_cards, strip_chart, strip_chart_figure, strip_chart_frame
 from arrow_analog.recording import Recording
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -27,6 +27,18 @@ def test_strip_chart_is_a_png_of_the_figure_size(chart):
     width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
     assert (width, height) == (9 * 110, round((1.6 + 1.45 * 2) * 110))   # 9 in wide, 1.45 in a trace, 110 dpi
     assert 20_000 < len(data) < 500_000
+
+
+def test_a_frame_built_beforehand_gives_the_same_chart_and_one_of_other_strips_is_refused(chart, tmp_path):
+    # the drawing worker builds the frame while the run flies (drawing.Drawer.prepare); the chart is the same
+    t = np.linspace(0, 10, 1001)
+    rec = Recording(t=t, data=np.column_stack([30 * np.sin(t), np.clip(150 * np.cos(t), -100, 100)]),
+                    nets={"2q": ("pitch rate", "deg/s", 2.0), "-3x": ("x", "m", -3.0)})
+    framed = strip_chart(rec, ["2q", "-3x"], tmp_path / "framed.png", title="a title", overloaded={"-3x"},
+                         frame=strip_chart_frame(2))
+    assert framed.read_bytes() == chart.read_bytes()
+    with pytest.raises(ValueError, match="a frame of 3 strips for 2 nets"):
+        strip_chart_figure(rec, ["2q", "-3x"], frame=strip_chart_frame(3))
 
 
 def test_an_overloaded_net_is_drawn_red_and_the_others_blue(chart):
