@@ -54,6 +54,26 @@ def test_csv_has_a_header_a_units_row_and_exact_values(rec, tmp_path):
     assert np.array_equal(values[:, 0], rec.t) and np.array_equal(values[:, 1:], rec.data)   # repr: no digits lost
 
 
+@pytest.mark.parametrize("rows", [0, 1, 25_001])
+def test_csv_rows_are_the_csv_writers_to_the_byte(tmp_path, monkeypatch, rows):
+    # the rows are joined by hand (a third faster), in blocks: the same text as Python's csv writer gives,
+    # signed zeros, NaN and infinities, and across a block's end, included
+    import arrow_analog.recording as recording
+    monkeypatch.setattr(recording, "CSV_BLOCK", 10_000)
+    t = np.arange(rows) * 1e-3
+    data = np.random.default_rng(3).standard_normal((rows, 3)) * 50
+    if rows:
+        data[0, 0], data[-1, 1], data[-1, 2] = -0.0, np.nan, -np.inf
+    rec = Recording(t=t, data=data, nets={"a": ("x", "V", 1.0), "b": ("y", "m", 2.0), "c": ("z", "s", -1.0)})
+    written = rec.save(tmp_path / "r.csv").read_bytes().decode("utf-8")
+    f = io.StringIO(newline="")
+    w = csv.writer(f)
+    w.writerow(["t", "a", "b", "c"])
+    w.writerow(["s", "V (1 V/V)", "V (2 V/m)", "V (-1 V/s)"])
+    w.writerows([u, *row] for u, row in zip(t.tolist(), data.tolist()))
+    assert written == f.getvalue()
+
+
 def test_save_refuses_to_overwrite_unless_asked(rec, tmp_path):
     path = tmp_path / "r.npz"
     path.write_bytes(b"earlier")
