@@ -72,15 +72,21 @@ def test_a_small_run_of_the_command_loads_no_numba_scipy_or_matplotlib(tmp_path)
     assert (tmp_path / "d.csv").read_text().count("\n") == 1003  # names, units and 1,001 rows
 
 
+def _twice(script, tmp_path, args=lambda k: ()):
+    """The outputs of ``script`` run in two processes one after the other (the ``k``-th given ``args(k)``),
+    with one cache folder of their own, new to the first."""
+    env = {"ARROW_ANALOG_CACHE": str(tmp_path / "cache")}
+    return [_python(script, *args(k), env=env) for k in range(2)]
+
+
 def test_a_patch_loaded_again_settles_without_networkx(tmp_path):
     """The first load runs the graph passes (networkx) and keeps their verdict; a second process reads it."""
     script = ("import sys\n"
               "from arrow_analog.cli import main\n"
               "code = main(sys.argv[1:])\n"
               "print('\\nnetworkx', 'networkx' in sys.modules, code)\n")
-    env = {"ARROW_ANALOG_CACHE": str(tmp_path / "cache")}
-    runs = [_python(script, "run", "examples/decay.yaml", "--t-end", "1", "--out", str(tmp_path / f"d{k}.csv"),
-                    env=env) for k in range(2)]
+    runs = _twice(script, tmp_path, lambda k: ("run", "examples/decay.yaml", "--t-end", "1",
+                                               "--out", str(tmp_path / f"d{k}.csv")))
     assert [r.splitlines()[-1] for r in runs] == ["networkx True 0", "networkx False 0"]
     assert (tmp_path / "d0.csv").read_bytes() == (tmp_path / "d1.csv").read_bytes()
 
@@ -90,8 +96,7 @@ def test_a_trim_asked_again_in_another_process_needs_no_scipy(tmp_path):
               "from arrow_analog.flight.trim import trim\n"
               "tr = trim(0.9, 30000)\n"
               "print(repr((tr.alpha, tr.de, tr.pla, tr.theta)), 'scipy' in sys.modules)\n")
-    env = {"ARROW_ANALOG_CACHE": str(tmp_path / "cache")}
-    first, again = (_python(script, env=env).split(") ") for _ in range(2))
+    first, again = (out.split(") ") for out in _twice(script, tmp_path))
     assert first[1].strip() == "True" and again[1].strip() == "False" and first[0] == again[0]
 
 
