@@ -221,7 +221,8 @@ def batch_lines(scenario, flights: int, single: int, t_end: float = 60.0) -> flo
     flight's inputs, the run), with the CPU seconds a flight; the ratios.  The generated kernel and the lanes
     kernel are compiled (or loaded) first, untimed; the single flights run on the generated kernel and on
     the interpreter (the way a flight was flown before issue 10).  Every flight is ``t_end`` s of the scenario
-    with its own elevator doublet; a batch keeps each flight's peaks (``reduce="peaks"``) of the scenario's recorded nets, which each single flight must equal.
+    with its own elevator doublet; a batch keeps each flight's peaks (``reduce="peaks"``) of the scenario's
+    recorded nets, which each single flight must equal.
     Returns the best batch's flights/s over the single flights' on the generated kernel."""
     import dataclasses
     from .flight.arrow import control_inputs

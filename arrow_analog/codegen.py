@@ -124,7 +124,7 @@ from . import kernel, program as _program
 from .kernel import DEG, LOOP_CHORD, LOOP_DIVERGED, LOOP_FD, LOOP_SINGULAR, MU, OK, _between, _chord_step, _clip, \
     _factor, _interp, _perturb
 from .program import HDR, HDR_AUX, HDR_AUX2, HDR_BLOCK, HDR_OUT, HDR_P0, LOOP_CLOSE, LOOP_OPEN, NONE
-from .resources import cache_root
+from .resources import cache_root, code_digest
 
 #: most calls of record forms in one generated part (a loop's body is never cut)
 PART_CALLS = 60
@@ -752,14 +752,8 @@ def _fingerprint() -> str:
     """What compiled code depends on besides the generated source: the code of this module, the kernel, the
     element kinds and the program layout (what the numbers written in mean), and the versions of numba, numpy
     and Python."""
-    h = hashlib.sha256()
-    for f in (Path(__file__), Path(kernel.__file__), Path(E.__file__), Path(_program.__file__)):
-        h.update(f.read_bytes())
-    h.update(f"numba {numba.__version__} numpy {np.__version__} {sys.version}".encode())
-    return h.hexdigest()
-
-
-_FINGERPRINT = None
+    return code_digest((__file__, kernel.__file__, E.__file__, _program.__file__),
+                       f"numba {numba.__version__} numpy {np.__version__} {sys.version}").hex()
 
 
 def generate(program, part_calls: int = PART_CALLS) -> Source:
@@ -767,7 +761,6 @@ def generate(program, part_calls: int = PART_CALLS) -> Source:
 
     Raises :class:`CannotGenerate` for a program it does not write out.
     """
-    global _FINGERPRINT
     a = program.arrays
     items = _decode(a, a.commit_run)
     stage = _decode(a, a.stage_run)
@@ -899,9 +892,7 @@ def generate(program, part_calls: int = PART_CALLS) -> Source:
             out.append(f"{ind}{call}")
     out.append("    return 0")
     text = "\n".join(out) + "\n"
-    if _FINGERPRINT is None:
-        _FINGERPRINT = _fingerprint()
-    key = hashlib.sha256((_FINGERPRINT + text).encode()).hexdigest()
+    key = hashlib.sha256((_fingerprint() + text).encode()).hexdigest()
     return Source(text, key, len(parts), n_records, sum(u.calls for u in units))
 
 

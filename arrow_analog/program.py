@@ -462,9 +462,6 @@ def _settled_of(kept, patch: Patch):
     return order, cone
 
 
-_PASSES_CODE = None
-
-
 def structure_key(patch: Patch) -> str:
     """A hash of what the graph passes read of a patch, and of the code that reads it.
 
@@ -479,15 +476,11 @@ def structure_key(patch: Patch) -> str:
     >>> structure_key(a) == structure_key(b), structure_key(a) == structure_key(c)
     (True, False)
     """
-    global _PASSES_CODE
-    if _PASSES_CODE is None:
-        from pathlib import Path
-        from . import __version__
-        h = hashlib.sha256(__version__.encode())
-        for name in ("graph.py", "elements.py", "netlist.py", "program.py"):
-            h.update((Path(__file__).parent / name).read_bytes())
-        _PASSES_CODE = h.digest()
-    h = hashlib.sha256(_PASSES_CODE)
+    from pathlib import Path
+    from . import __version__
+    here = Path(__file__).parent
+    h = hashlib.sha256(resources.code_digest(tuple(here / n for n in ("graph.py", "elements.py", "netlist.py",
+                                                                       "program.py")), __version__))
     for b in patch.blocks.values():
         k = b.kind
         h.update(repr((b.name, k.name, k.opcode, k.high_gain, k.holds_state(b), list(b.outs.items()),

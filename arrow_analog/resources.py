@@ -13,6 +13,8 @@ True
 """
 from __future__ import annotations
 
+import functools
+import hashlib
 import json
 import os
 from importlib import resources
@@ -77,6 +79,23 @@ def kept(folder: str, key: str):
         return None
 
 
+@functools.lru_cache(maxsize=None)
+def code_digest(files: tuple, *also: str) -> bytes:
+    """A SHA-256 of the source ``files`` (paths) and the strings ``also`` (versions): what a result kept in
+    the cache depends on besides its own inputs, so that changed code never reads an old one.  Read once
+    a process for each set of files.
+
+    >>> code_digest((__file__,), "1.0") == code_digest((__file__,), "1.0") != code_digest((__file__,), "1.1")
+    True
+    """
+    h = hashlib.sha256()
+    for f in files:
+        h.update(Path(f).read_bytes())
+    for text in also:
+        h.update(text.encode())
+    return h.digest()
+
+
 #: the most entries :func:`keep` leaves in one of the cache's folders; past it, the older half goes
 KEEP_MOST = 1000
 
@@ -97,7 +116,7 @@ def keep(folder: str, key: str, value) -> None:
         pass
 
 
-__all__ = ["FOLDERS", "cache_root", "keep", "kept", "data_root", "data_path", "shipped", "write_whole"]
+__all__ = ["FOLDERS", "cache_root", "code_digest", "keep", "kept", "data_root", "data_path", "shipped", "write_whole"]
 
 
 def write_whole(path, write, make_folder: bool = True) -> Path:

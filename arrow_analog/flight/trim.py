@@ -12,6 +12,7 @@ M 0 is outside the trim's range 0 < M ≤ 2.5: level flight needs airspeed, and 
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import math
 import pickle
@@ -168,7 +169,14 @@ def trim(mach: float, h: float, ref: Reference | None = None, guess=None) -> Tri
                 drag=out["CD"] * out["q_dyn"] * ac.S, CL=out["CL"])
 
 
-_ROOT_CODE = None
+@functools.lru_cache(maxsize=None)
+def _version(package: str) -> str:
+    """An installed package's version, read without importing it ("?" where it is not installed)."""
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version(package)
+    except PackageNotFoundError:
+        return "?"
 
 
 def root_key(mach, h, start, ref: Reference) -> str | None:
@@ -181,21 +189,11 @@ def root_key(mach, h, start, ref: Reference) -> str | None:
     scipy (a quarter of the default job's start-up).  A root read back is used only while its residual
     is within :data:`TRIMMED`.  None for a reference that cannot be pickled (its trims are solved each time).
     """
-    global _ROOT_CODE
-    if _ROOT_CODE is None:
-        from importlib.metadata import PackageNotFoundError, version
-        h_ = hashlib.sha256(__version__.encode())
-        here = Path(__file__).resolve().parent
-        for f in sorted(here.glob("*.py")) + [here.parent / "cards.py"]:
-            h_.update(f.read_bytes())
-        for package in ("numpy", "scipy"):
-            try:
-                h_.update(f"{package} {version(package)}".encode())
-            except PackageNotFoundError:
-                h_.update(f"{package} ?".encode())
-        _ROOT_CODE = h_.digest()
+    here = Path(__file__).resolve().parent
+    code = resources.code_digest((*sorted(here.glob("*.py")), here.parent / "cards.py"), __version__,
+                                 *(f"{p} {_version(p)}" for p in ("numpy", "scipy")))
     held = {k: sorted(v) if isinstance(v, (set, frozenset)) else v for k, v in vars(ref).items() if k != "_read"}
-    h_ = hashlib.sha256(_ROOT_CODE)
+    h_ = hashlib.sha256(code)
     h_.update(repr((float(mach), float(h), [float(v) for v in start])).encode())
     try:
         h_.update(pickle.dumps(held, protocol=4))
